@@ -1,0 +1,14 @@
+# Benchmark of the graph contraction skeleton against CGAL's mean curvature
+# flow skeleton (Surface_mesh_skeletonization), which needs Eigen.
+#
+#   benchmark_vs_mcf [--repeat N] [--no-mcf] [--extra] [MESH ...]
+#
+# Without MESH arguments it runs on CGAL's sample meshes, unpacked by the
+# root CMakeLists.txt into GCS_CGAL_MESHES.
+
+find_package(Eigen3 3.1 REQUIRED)
+include(CGAL_Eigen3_support)
+
+add_executable(benchmark_vs_mcf benchmark_vs_mcf.cpp)
+target_link_libraries(benchmark_vs_mcf PRIVATE CGAL::Graph_contraction_skeleton CGAL::Eigen3_support)
+target_compile_definitions(benchmark_vs_mcf PRIVATE GCS_CGAL_MESHES="${GCS_CGAL_MESHES}")

@@ -1,0 +1,4 @@
+add_executable(simple_skeleton simple_skeleton.cpp)
+target_link_libraries(simple_skeleton PRIVATE CGAL::Graph_contraction_skeleton)
+add_executable(step_by_step step_by_step.cpp)
+target_link_libraries(step_by_step PRIVATE CGAL::Graph_contraction_skeleton)

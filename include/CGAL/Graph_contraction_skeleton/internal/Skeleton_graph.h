@@ -1,0 +1,145 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The skeleton graph G, derived from a clustering of the surface (Algorithm
+// 1, line 8): one node per cluster at its area-weighted centroid, an edge
+// between clusters that share a mesh edge, and the triangles of G told
+// apart: inessential when some mesh face has its three vertices in the three
+// clusters (a 2D sheet that may still contract), essential otherwise (the
+// three clusters surround a handle).
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SKELETON_GRAPH_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SKELETON_GRAPH_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+struct Skeleton_graph
+{
+  /// Nodes are clusters; `graph.xyz` are centroids and `graph.weight` the
+  /// node weights of Eq. 1.
+  Surface_graph graph;
+  std::vector<double> cluster_area;
+  std::vector<std::array<Index, 3> > essential;    ///< sorted node triples
+  std::vector<std::array<Index, 3> > inessential;  ///< sorted node triples
+
+  std::size_t number_of_nodes() const { return cluster_area.size(); }
+  std::size_t number_of_edges() const { return graph.neighbours.size() / 2; }
+  bool converged() const { return inessential.empty(); }
+
+  /// Builds G from a clustering of `surface` (labels in [0, k)).
+  void build(const Surface_graph& surface, const Lloyd_clustering& clustering)
+  {
+    const std::size_t k = clustering.number_of_clusters();
+    const std::vector<Index>& label = clustering.labels();
+    cluster_area.resize(k);
+    graph.xyz.resize(3 * k);
+    for(Index c = 0; c < k; ++c)
+    {
+      cluster_area[c] = clustering.weight(c);
+      clustering.centroid(c, &graph.xyz[3 * std::size_t(c)]);
+    }
+
+    // Edges: one per pair of clusters joined by a mesh edge.
+    std::vector<std::array<Index, 2> > edges;
+    const std::size_t n = surface.number_of_vertices();
+    for(Index v = 0; v < n; ++v)
+      for(const Index* p = surface.neighbours_begin(v); p != surface.neighbours_end(v); ++p)
+      {
+        const Index a = label[v], b = label[*p];
+        if(a < b) edges.push_back({a, b});
+      }
+    std::sort(edges.begin(), edges.end());
+    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+    graph.set_edges_unordered(k, edges);
+    for(Index c = 0; c < k; ++c)
+      std::sort(graph.neighbours.begin() + graph.neighbour_begin[c],
+                graph.neighbours.begin() + graph.neighbour_begin[c + 1]);
+
+    // Inessential triangles: faces with three distinct labels.
+    inessential.clear();
+    for(const auto& f : surface.triangles)
+    {
+      std::array<Index, 3> t = {label[f[0]], label[f[1]], label[f[2]]};
+      if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+      std::sort(t.begin(), t.end());
+      inessential.push_back(t);
+    }
+    std::sort(inessential.begin(), inessential.end());
+    inessential.erase(std::unique(inessential.begin(), inessential.end()), inessential.end());
+
+    // Essential triangles: 3-cliques of G that no face realises.
+    essential.clear();
+    graph.triangles.clear();
+    for(Index a = 0; a < k; ++a)
+      for(const Index* pb = graph.neighbours_begin(a); pb != graph.neighbours_end(a); ++pb)
+      {
+        const Index b = *pb;
+        if(b <= a) continue;
+        // Intersect the sorted neighbour lists of a and b above b.
+        const Index *pa = graph.neighbours_begin(a), *ea = graph.neighbours_end(a);
+        const Index *qb = graph.neighbours_begin(b), *eb = graph.neighbours_end(b);
+        while(pa != ea && qb != eb)
+        {
+          if(*pa < *qb) ++pa;
+          else if(*qb < *pa) ++qb;
+          else
+          {
+            const Index c = *pa;
+            if(c > b)
+            {
+              const std::array<Index, 3> t = {a, b, c};
+              graph.triangles.push_back(t);
+              if(!std::binary_search(inessential.begin(), inessential.end(), t))
+                essential.push_back(t);
+            }
+            ++pa; ++qb;
+          }
+        }
+      }
+
+    compute_node_weights();
+  }
+
+private:
+  // Eq. 1: w_i = 1 / (area of the G-triangles around node i), normalised by
+  // the mean triangle area so that it does not depend on the mesh's scale;
+  // a node with no triangle weighs 1e6.
+  void compute_node_weights()
+  {
+    const std::size_t k = number_of_nodes();
+    std::vector<double> ring_area(k, 0.);
+    double total = 0;
+    for(const auto& t : graph.triangles)
+    {
+      const double *p = graph.point(t[0]), *q = graph.point(t[1]), *r = graph.point(t[2]);
+      double u[3], w[3];
+      for(int m = 0; m < 3; ++m) { u[m] = q[m] - p[m]; w[m] = r[m] - p[m]; }
+      const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2],
+                   cz = u[0] * w[1] - u[1] * w[0];
+      const double area = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+      for(int m = 0; m < 3; ++m) ring_area[t[m]] += area;
+      total += area;
+    }
+    const double mean = graph.triangles.empty() ? 1. : total / double(graph.triangles.size());
+    graph.weight.resize(k);
+    for(std::size_t i = 0; i < k; ++i)
+      graph.weight[i] = ring_area[i] > 1e-300 * mean && mean > 0 ? mean / ring_area[i] : 1e6;
+    // Degenerate triangles of zero area leave ring_area at 0: they weigh 1e6.
+  }
+};
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,123 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The surface graph: the flat, index-based view of the input on which every
+// step of Algorithm 1 works. A vertex has a position, an area weight and a
+// list of neighbours; when the input is a manifold mesh the neighbours are
+// stored in the cyclic order of the vertex's link, which makes the "simple
+// move" test of surface clustering a linear scan. Faces are optional: a point
+// cloud's k-NN graph will fill the same structure without them.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SURFACE_GRAPH_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SURFACE_GRAPH_H
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+using Index = std::uint32_t;
+
+/// How the neighbour list of a vertex is ordered.
+enum class Link_kind : unsigned char {
+  unordered = 0,  ///< arbitrary order (skeleton graph, k-NN graph)
+  cycle = 1,      ///< closed cyclic order around an interior mesh vertex
+  fan = 2         ///< open fan around a mesh vertex on a border
+};
+
+struct Surface_graph
+{
+  std::vector<double> xyz;             ///< 3 coordinates per vertex
+  std::vector<double> weight;          ///< area weight per vertex
+  std::vector<Index> neighbour_begin;  ///< CSR offsets, size n+1
+  std::vector<Index> neighbours;       ///< CSR targets
+  std::vector<Link_kind> link;         ///< order of each vertex's neighbour list
+  std::vector<std::array<Index, 3> > triangles;  ///< may be empty
+
+  std::size_t number_of_vertices() const { return weight.size(); }
+  std::size_t degree(Index v) const { return neighbour_begin[v + 1] - neighbour_begin[v]; }
+  const Index* neighbours_begin(Index v) const { return neighbours.data() + neighbour_begin[v]; }
+  const Index* neighbours_end(Index v) const { return neighbours.data() + neighbour_begin[v + 1]; }
+  const double* point(Index v) const { return xyz.data() + 3 * std::size_t(v); }
+
+  bool are_adjacent(Index u, Index w) const
+  {
+    for(const Index* p = neighbours_begin(u); p != neighbours_end(u); ++p)
+      if(*p == w) return true;
+    return false;
+  }
+
+  /// Builds the CSR arrays from an edge list (each undirected edge once).
+  void set_edges_unordered(std::size_t n, const std::vector<std::array<Index, 2> >& edges)
+  {
+    neighbour_begin.assign(n + 1, 0);
+    for(const auto& e : edges) { ++neighbour_begin[e[0] + 1]; ++neighbour_begin[e[1] + 1]; }
+    for(std::size_t i = 0; i < n; ++i) neighbour_begin[i + 1] += neighbour_begin[i];
+    neighbours.assign(neighbour_begin[n], 0);
+    std::vector<Index> fill(neighbour_begin.begin(), neighbour_begin.end() - 1);
+    for(const auto& e : edges) { neighbours[fill[e[0]]++] = e[1]; neighbours[fill[e[1]]++] = e[0]; }
+    link.assign(n, Link_kind::unordered);
+  }
+};
+
+/// Number of maximal runs of neighbours of `v` for which `in_set(neighbour)`
+/// holds, where two neighbours are in one run when they are consecutive in
+/// the link (ordered lists) or adjacent in the graph (unordered lists). A
+/// vertex can leave a region without disconnecting it, and join another
+/// without changing its topology, exactly when that count is one for both.
+template <class InSet>
+int count_link_runs(const Surface_graph& g, Index v, const InSet& in_set)
+{
+  const Index* b = g.neighbours_begin(v);
+  const std::size_t k = g.degree(v);
+  if(k == 0) return 0;
+  const Link_kind kind = g.link[v];
+  if(kind != Link_kind::unordered)
+  {
+    int runs = 0;
+    bool all = true;
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const bool in = in_set(b[i]);
+      all = all && in;
+      if(!in) continue;
+      if(i == 0) { if(kind == Link_kind::fan || !in_set(b[k - 1])) ++runs; }
+      else if(!in_set(b[i - 1])) ++runs;
+    }
+    return (all && kind == Link_kind::cycle) ? 1 : runs;
+  }
+  // Unordered: connected components of the induced subgraph on the neighbours.
+  Index members[64];
+  int comp[64];
+  std::size_t m = 0;
+  for(std::size_t i = 0; i < k; ++i)
+  {
+    if(!in_set(b[i])) continue;
+    if(m == 64) return 2;  // too large to check cheaply: be conservative
+    members[m] = b[i];
+    comp[m] = int(m);
+    ++m;
+  }
+  if(m <= 1) return int(m);
+  // Union-find over m members.
+  auto find = [&](int x) { while(comp[x] != x) x = comp[x] = comp[comp[x]]; return x; };
+  for(std::size_t i = 0; i < m; ++i)
+    for(std::size_t j = i + 1; j < m; ++j)
+      if(g.are_adjacent(members[i], members[j]))
+      {
+        const int a = find(int(i)), c = find(int(j));
+        if(a != c) comp[a] = c;
+      }
+  int runs = 0;
+  for(std::size_t i = 0; i < m; ++i) if(find(int(i)) == int(i)) ++runs;
+  return runs;
+}
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,277 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Algorithm 1, line 1: the initial graph copied from the mesh. Input is an
+// indexed polygon list (what any FaceGraph, OFF, OBJ or PLY reduces to);
+// polygons of more than three vertices are fan-triangulated, every vertex
+// gets one third of the area of its triangles, and each vertex's neighbours
+// are put in the cyclic order of its link. The input is validated here:
+// every problem that would make the result meaningless is reported with
+// what to do about it.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SURFACE_GRAPH_FROM_POLYGONS_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SURFACE_GRAPH_FROM_POLYGONS_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+
+/// \ingroup PkgGraphContractionSkeletonRef
+/// Thrown when the input cannot be skeletonized; `what()` says what is wrong
+/// and how to fix it.
+class Invalid_input : public std::invalid_argument
+{
+public:
+  explicit Invalid_input(const std::string& what) : std::invalid_argument(what) {}
+};
+
+namespace internal {
+
+/// What the builder found out about the input, per connected component.
+struct Input_topology
+{
+  std::vector<Index> component;          ///< component of each vertex
+  std::size_t number_of_components = 0;
+  std::vector<long> euler_characteristic;  ///< per component
+  std::vector<Index> border_loops;         ///< per component
+  std::vector<Index> component_vertices;   ///< per component
+  std::vector<char> triangle_flipped;      ///< per triangle: orientation points inwards
+  std::size_t polygons_triangulated = 0;   ///< polygons with more than three vertices
+  std::size_t degenerate_triangles = 0;    ///< of zero area
+  std::size_t isolated_vertices = 0;
+
+  bool is_closed(Index c) const { return border_loops[c] == 0 && component_vertices[c] > 1; }
+  /// Genus of an orientable component, or -1 for an isolated vertex.
+  long genus(Index c) const
+  {
+    if(component_vertices[c] <= 1) return -1;
+    return (2 - euler_characteristic[c] - long(border_loops[c])) / 2;
+  }
+  bool all_closed() const
+  {
+    for(Index c = 0; c < number_of_components; ++c) if(!is_closed(c)) return false;
+    return true;
+  }
+};
+
+class Union_find
+{
+public:
+  explicit Union_find(std::size_t n) : parent_(n) { std::iota(parent_.begin(), parent_.end(), Index(0)); }
+  Index find(Index x)
+  {
+    while(parent_[x] != x) x = parent_[x] = parent_[parent_[x]];
+    return x;
+  }
+  void unite(Index a, Index b)
+  {
+    a = find(a); b = find(b);
+    if(a != b) parent_[std::max(a, b)] = std::min(a, b);
+  }
+private:
+  std::vector<Index> parent_;
+};
+
+/// Builds `g` from `points` (3 per vertex) and `polygons`; fills `topo`.
+/// Throws Invalid_input on faces of fewer than three distinct vertices,
+/// indices out of range, non-manifold edges or vertices, and inconsistent
+/// orientation.
+inline void surface_graph_from_polygons(const std::vector<double>& points,
+                                        const std::vector<std::vector<Index> >& polygons,
+                                        Surface_graph& g, Input_topology& topo)
+{
+  const std::size_t n = points.size() / 3;
+  g = Surface_graph();
+  topo = Input_topology();
+  g.xyz = points;
+  for(double x : points)
+    if(!std::isfinite(x))
+      throw Invalid_input("a vertex has a coordinate that is not a finite number (NaN or infinity)");
+
+  // Triangles (fan triangulation of larger polygons).
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+  {
+    const auto& p = polygons[f];
+    for(Index v : p)
+      if(v >= n)
+      {
+        std::ostringstream s;
+        s << "face " << f << " refers to vertex " << v << " but the mesh has only " << n << " vertices";
+        throw Invalid_input(s.str());
+      }
+    std::vector<Index> q(p);
+    std::sort(q.begin(), q.end());
+    if(p.size() < 3 || std::adjacent_find(q.begin(), q.end()) != q.end())
+    {
+      std::ostringstream s;
+      s << "face " << f << " has " << p.size() << " vertices, of which fewer than three or not all distinct; "
+        << "remove degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces)";
+      throw Invalid_input(s.str());
+    }
+    if(p.size() > 3) ++topo.polygons_triangulated;
+    for(std::size_t i = 1; i + 1 < p.size(); ++i) g.triangles.push_back({p[0], p[i], p[i + 1]});
+  }
+
+  // Half-edges (a -> b inside a triangle), sorted, to find edges, their
+  // incident triangles and the link order.
+  struct Half { Index a, b, t; };
+  std::vector<Half> half;
+  half.reserve(3 * g.triangles.size());
+  for(Index t = 0; t < g.triangles.size(); ++t)
+    for(int k = 0; k < 3; ++k) half.push_back({g.triangles[t][k], g.triangles[t][(k + 1) % 3], t});
+  auto key_less = [](const Half& x, const Half& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; };
+  std::sort(half.begin(), half.end(), key_less);
+  for(std::size_t i = 1; i < half.size(); ++i)
+    if(half[i].a == half[i - 1].a && half[i].b == half[i - 1].b)
+    {
+      std::ostringstream s;
+      s << "the edge between vertices " << half[i].a << " and " << half[i].b
+        << " is used twice in the same direction: the mesh is non-manifold or not consistently oriented; "
+        << "repair it first (CGAL::Polygon_mesh_processing::orient_polygon_soup and "
+        << "polygon_soup_to_polygon_mesh)";
+      throw Invalid_input(s.str());
+    }
+  auto has_half = [&](Index a, Index b) {
+    return std::binary_search(half.begin(), half.end(), Half{a, b, 0}, key_less);
+  };
+
+  // Undirected edges and border edges.
+  std::vector<std::array<Index, 2> > edges, border;
+  for(const Half& h : half)
+  {
+    const bool twin = has_half(h.b, h.a);
+    if(!twin) border.push_back({std::min(h.a, h.b), std::max(h.a, h.b)});
+    if(h.a < h.b || !twin) edges.push_back({std::min(h.a, h.b), std::max(h.a, h.b)});
+  }
+
+  // Link order: at vertex v, triangle (v, b, c) contributes the step b -> c.
+  std::vector<std::vector<std::array<Index, 2> > > steps(n);
+  for(const auto& t : g.triangles)
+    for(int k = 0; k < 3; ++k) steps[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+  g.neighbour_begin.assign(n + 1, 0);
+  g.link.assign(n, Link_kind::unordered);
+  std::vector<std::vector<Index> > order(n);
+  std::size_t non_manifold = 0;
+  Index first_non_manifold = 0;
+  for(Index v = 0; v < n; ++v)
+  {
+    auto& st = steps[v];
+    if(st.empty()) continue;
+    std::sort(st.begin(), st.end());
+    // A start: a 'from' that is nobody's 'to' (border); else any.
+    std::vector<Index> tos;
+    for(const auto& s : st) tos.push_back(s[1]);
+    std::sort(tos.begin(), tos.end());
+    Index start = st[0][0];
+    std::size_t starts = 0;
+    for(const auto& s : st)
+      if(!std::binary_search(tos.begin(), tos.end(), s[0])) { if(starts++ == 0) start = s[0]; }
+    std::vector<Index>& ring = order[v];
+    Index cur = start;
+    for(std::size_t guard = 0; guard <= st.size(); ++guard)
+    {
+      ring.push_back(cur);
+      auto it = std::lower_bound(st.begin(), st.end(), std::array<Index, 2>{cur, 0});
+      if(it == st.end() || (*it)[0] != cur) break;  // end of an open fan
+      cur = (*it)[1];
+      if(cur == start) break;
+    }
+    const bool closed = (cur == start) && ring.size() == st.size();
+    const bool open = starts == 1 && ring.size() == st.size() + 1;
+    if(!closed && !open)
+    {
+      if(non_manifold++ == 0) first_non_manifold = v;
+      continue;
+    }
+    g.link[v] = closed ? Link_kind::cycle : Link_kind::fan;
+  }
+  if(non_manifold > 0)
+  {
+    std::ostringstream s;
+    s << "the mesh has " << non_manifold << " non-manifold vertices (the first is vertex " << first_non_manifold
+      << "): their faces do not form one fan; split them first "
+      << "(CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)";
+    throw Invalid_input(s.str());
+  }
+  for(Index v = 0; v < n; ++v) g.neighbour_begin[v + 1] = g.neighbour_begin[v] + Index(order[v].size());
+  g.neighbours.reserve(g.neighbour_begin[n]);
+  for(Index v = 0; v < n; ++v) g.neighbours.insert(g.neighbours.end(), order[v].begin(), order[v].end());
+
+  // Area weights.
+  g.weight.assign(n, 0.);
+  std::vector<double> tri_area(g.triangles.size());
+  double total_area = 0;
+  for(std::size_t t = 0; t < g.triangles.size(); ++t)
+  {
+    const auto& f = g.triangles[t];
+    const double *p = g.point(f[0]), *q = g.point(f[1]), *r = g.point(f[2]);
+    double u[3], w[3];
+    for(int k = 0; k < 3; ++k) { u[k] = q[k] - p[k]; w[k] = r[k] - p[k]; }
+    const double cx = u[1] * w[2] - u[2] * w[1], cy = u[2] * w[0] - u[0] * w[2], cz = u[0] * w[1] - u[1] * w[0];
+    tri_area[t] = 0.5 * std::sqrt(cx * cx + cy * cy + cz * cz);
+    if(!(tri_area[t] > 0)) ++topo.degenerate_triangles;
+    total_area += tri_area[t];
+    for(int k = 0; k < 3; ++k) g.weight[f[k]] += tri_area[t] / 3.;
+  }
+  // Vertices with no area (isolated, or only on zero-area faces) get a tiny
+  // weight so that every cluster has a well-defined centroid.
+  const double floor_weight = (total_area > 0 ? total_area / double(std::max<std::size_t>(n, 1)) : 1.) * 1e-9;
+  for(Index v = 0; v < n; ++v)
+    if(!(g.weight[v] > floor_weight)) g.weight[v] = floor_weight;
+
+  // Components, Euler characteristic, border loops, orientation.
+  Union_find uf(n);
+  for(const auto& e : edges) uf.unite(e[0], e[1]);
+  topo.component.assign(n, 0);
+  std::vector<Index> root_to_comp(n, Index(-1));
+  for(Index v = 0; v < n; ++v)
+  {
+    const Index r = uf.find(v);
+    if(root_to_comp[r] == Index(-1)) root_to_comp[r] = Index(topo.number_of_components++);
+    topo.component[v] = root_to_comp[r];
+  }
+  const std::size_t nc = topo.number_of_components;
+  topo.euler_characteristic.assign(nc, 0);
+  topo.border_loops.assign(nc, 0);
+  topo.component_vertices.assign(nc, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    ++topo.component_vertices[topo.component[v]];
+    ++topo.euler_characteristic[topo.component[v]];
+    if(g.degree(v) == 0) ++topo.isolated_vertices;
+  }
+  for(const auto& e : edges) --topo.euler_characteristic[topo.component[e[0]]];
+  for(const auto& t : g.triangles) ++topo.euler_characteristic[topo.component[t[0]]];
+  Union_find loops(n);
+  std::vector<char> on_border(n, 0);
+  for(const auto& e : border) { loops.unite(e[0], e[1]); on_border[e[0]] = on_border[e[1]] = 1; }
+  for(Index v = 0; v < n; ++v)
+    if(on_border[v] && loops.find(v) == v) ++topo.border_loops[topo.component[v]];
+
+  std::vector<double> volume(nc, 0.);
+  for(const auto& t : g.triangles)
+  {
+    const double *p = g.point(t[0]), *q = g.point(t[1]), *r = g.point(t[2]);
+    volume[topo.component[t[0]]] += p[0] * (q[1] * r[2] - q[2] * r[1]) - p[1] * (q[0] * r[2] - q[2] * r[0]) +
+                                    p[2] * (q[0] * r[1] - q[1] * r[0]);
+  }
+  topo.triangle_flipped.assign(g.triangles.size(), 0);
+  for(std::size_t t = 0; t < g.triangles.size(); ++t)
+    topo.triangle_flipped[t] = volume[topo.component[g.triangles[t][0]]] < 0 ? 1 : 0;
+}
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif

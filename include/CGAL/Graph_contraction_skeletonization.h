@@ -1,0 +1,338 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The step-by-step interface to curve skeleton extraction by coupled graph
+// contraction and surface clustering (Jiang et al., Graphical Models 2013).
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETONIZATION_H
+#define CGAL_GRAPH_CONTRACTION_SKELETONIZATION_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Coupled_contraction_and_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
+#include <CGAL/Graph_contraction_skeleton/parameters.h>
+
+#include <CGAL/Default.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/named_params_helper.h>
+#include <CGAL/boost/graph/properties.h>
+
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/graph_traits.hpp>
+
+#include <array>
+#include <cmath>
+#include <functional>
+#include <memory>
+#include <iostream>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+
+/*!
+\ingroup PkgGraphContractionSkeletonRef
+
+Computes the curve skeleton of a surface mesh one outer iteration at a time,
+by Algorithm 1 of Jiang et al. (2013): the skeleton graph starts as a copy of
+the mesh; each iteration selects seeds on it, contracts it by Lloyd
+relaxation around them (Eq. 1), and re-optimises the surface clusters with an
+eccentricity term (Eq. 2) that makes them rings around the shape's tubes. It
+stops when the graph has no inessential triangle left: a 1D graph.
+
+After each `step()` the current skeleton graph (nodes, edges, essential and
+inessential triangles) and the clusters can be read. `run()` iterates to
+convergence and then *certifies* the topology: on a closed component of genus
+g the skeleton is connected and has exactly g independent cycles, or the
+report says which component fails and why.
+
+\tparam TriangleMesh a model of `FaceListGraph` (faces of any degree >= 3 are
+        accepted and fan-triangulated internally)
+\tparam Traits a model of `Kernel`; default: the kernel of the vertex point map's points
+\tparam VertexPointMap a readable property map from vertices to points; default:
+        the internal `vertex_point` map
+
+\pre The mesh is manifold and consistently oriented (checked: `Graph_contraction_skeleton::Invalid_input`).
+*/
+template <class TriangleMesh, class Traits_ = Default, class VertexPointMap_ = Default>
+class Graph_contraction_skeletonization
+{
+public:
+  /// \name Types
+  /// @{
+  using VertexPointMap = typename Default::Get<
+    VertexPointMap_, typename boost::property_map<TriangleMesh, boost::vertex_point_t>::const_type>::type;
+  using Traits = typename Default::Get<
+    Traits_, typename Kernel_traits<typename boost::property_traits<VertexPointMap>::value_type>::Kernel>::type;
+  using Point = typename Traits::Point_3;
+  using vertex_descriptor = typename boost::graph_traits<TriangleMesh>::vertex_descriptor;
+
+  /// The vertex bundle of `Skeleton`, as in `Mean_curvature_flow_skeletonization`.
+  struct Vmap
+  {
+    Point point;
+    std::vector<vertex_descriptor> vertices;
+  };
+  /// The skeleton type, the same as `Mean_curvature_flow_skeletonization<TriangleMesh>::Skeleton`.
+  using Skeleton = boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, Vmap>;
+  using Report = Graph_contraction_skeleton::Skeletonization_report;
+  using Progress = Graph_contraction_skeleton::Progress;
+  /// @}
+
+  /*!
+  Prepares the skeletonization of `tmesh`, which must outlive this object.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{a property map associating points to the vertices of `tmesh`}
+      \cgalParamDefault{`boost::get(CGAL::vertex_point, tmesh)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{random_seed}
+      \cgalParamDescription{seed of the random choices; the same input and seed give the same skeleton}
+      \cgalParamDefault{0}
+    \cgalParamNEnd
+    \cgalParamNBegin{initial_seed_count}
+      \cgalParamDescription{initial target number of seeds `N_seeds`}
+      \cgalParamDefault{200}
+    \cgalParamNEnd
+    \cgalParamNBegin{reduction_ratio}
+      \cgalParamDescription{factor `r` in (0, 1] applied to the target seed count per iteration}
+      \cgalParamDefault{0.7}
+    \cgalParamNEnd
+    \cgalParamNBegin{eccentricity_weight}
+      \cgalParamDescription{weight of the eccentricity term of Eq. 2, non-negative}
+      \cgalParamDefault{1}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_number_of_iterations}
+      \cgalParamDescription{bound on the outer iterations of `run()`}
+      \cgalParamDefault{100}
+    \cgalParamNEnd
+    \cgalParamNBegin{callback}
+      \cgalParamDescription{a callable `bool(const Graph_contraction_skeleton::Progress&)` called after
+                            each iteration of `run()`; returning `false` stops it cleanly}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{verbose}
+      \cgalParamDescription{print progress to `std::cerr`}
+      \cgalParamDefault{false}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws Graph_contraction_skeleton::Invalid_input when the mesh is non-manifold,
+          inconsistently oriented, has degenerate faces or non-finite coordinates,
+          or a parameter is out of range.
+  */
+  template <class NamedParameters = parameters::Default_named_parameters>
+  explicit Graph_contraction_skeletonization(const TriangleMesh& tmesh,
+                                             const NamedParameters& np = parameters::default_values())
+    : tmesh_(tmesh)
+  {
+    using parameters::choose_parameter;
+    using parameters::get_parameter;
+    namespace gnp = Graph_contraction_skeleton::internal_np;
+
+    const VertexPointMap vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
+                                                get_const_property_map(vertex_point, tmesh));
+    settings_.initial_seed_count = double(choose_parameter(get_parameter(np, gnp::initial_seed_count_t()), 200.));
+    settings_.reduction_ratio = double(choose_parameter(get_parameter(np, gnp::reduction_ratio_t()), 0.7));
+    settings_.eccentricity_weight = double(choose_parameter(get_parameter(np, gnp::eccentricity_weight_t()), 1.));
+    settings_.maximum_number_of_iterations =
+      unsigned(choose_parameter(get_parameter(np, gnp::maximum_number_of_iterations_t()), 100u));
+    settings_.random_seed = unsigned(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
+    verbose_ = choose_parameter(get_parameter(np, internal_np::verbose), false);
+    set_callback(np, get_parameter(np, internal_np::callback));
+    check_settings();
+
+    read_mesh(vpm);
+    core_.reset(new Core(surface_, topology_, settings_));
+    core_->set_callback([this](const Progress& p) {
+      if(verbose_)
+        std::cerr << "graph contraction: iteration " << p.iteration << ", " << p.nodes << " nodes, "
+                  << p.inessential_triangles << " inessential triangles\n";
+      return !callback_ || callback_(p);
+    });
+  }
+
+  Graph_contraction_skeletonization(const Graph_contraction_skeletonization&) = delete;
+  Graph_contraction_skeletonization& operator=(const Graph_contraction_skeletonization&) = delete;
+
+  /// \name Stepping
+  /// @{
+
+  /// Performs one outer iteration (seed selection, graph contraction,
+  /// surface clustering, graph rebuild). Returns `false`, doing nothing,
+  /// when already converged.
+  bool step() { return core_->step(); }
+
+  /// Whether the skeleton graph has no inessential triangle left.
+  bool converged() const { return core_->converged(); }
+
+  /// Iterates to convergence, certifies the topology (repairing clusters or
+  /// restarting with another seed where the certificate fails) and moves any
+  /// node found outside the shape inside it.
+  Report run()
+  {
+    Report r;
+    core_->run(r);
+    return r;
+  }
+
+  /// The report on the current state: convergence, topology per component,
+  /// insideness of the nodes.
+  Report report() const
+  {
+    Report r;
+    core_->evaluate(r);
+    return r;
+  }
+
+  /// Number of outer iterations made so far.
+  unsigned iterations() const { return core_->iterations(); }
+  /// @}
+
+  /// \name The current skeleton graph
+  /// @{
+  std::size_t number_of_nodes() const { return core_->skeleton_graph().number_of_nodes(); }
+  std::size_t number_of_edges() const { return core_->skeleton_graph().number_of_edges(); }
+
+  /// Position of node `i`: its cluster's area-weighted centroid (or, after
+  /// `run()`, the interior point that replaced a centroid lying outside).
+  Point node_point(std::size_t i) const
+  {
+    const double* p = core_->node_point(Index(i));
+    return Point(p[0], p[1], p[2]);
+  }
+
+  /// Edges as pairs of node indices, each once with `first < second`.
+  std::vector<std::pair<std::size_t, std::size_t> > edges() const
+  {
+    std::vector<std::pair<std::size_t, std::size_t> > out;
+    const auto& g = core_->skeleton_graph().graph;
+    for(Index a = 0; a < number_of_nodes(); ++a)
+      for(const Index* b = g.neighbours_begin(a); b != g.neighbours_end(a); ++b)
+        if(*b > a) out.emplace_back(a, *b);
+    return out;
+  }
+
+  /// Triangles of the graph whose three clusters surround a handle.
+  std::vector<std::array<std::size_t, 3> > essential_triangles() const { return triangles(true); }
+  /// Triangles of the graph that a mesh face realises (a sheet still to contract).
+  std::vector<std::array<std::size_t, 3> > inessential_triangles() const { return triangles(false); }
+
+  /// The node (cluster) of mesh vertex `v`.
+  std::size_t node_of(vertex_descriptor v) const { return core_->clustering().label(Index(get(vertex_index_, v))); }
+  /// @}
+
+  /// \name Output
+  /// @{
+
+  /*!
+  Writes the current skeleton graph into `skeleton`, which is cleared first.
+  \tparam Skeleton a `boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, B>`
+          whose vertex bundle `B` has a member `point` constructible from three doubles
+          and a member `vertices`, a container of `vertex_descriptor` with `push_back()`
+          (this class's `Skeleton` and `Mean_curvature_flow_skeletonization<TriangleMesh>::Skeleton` both are).
+  Node `i` of the graph is skeleton vertex `i`.
+  */
+  template <class SkeletonGraph>
+  void convert_to_skeleton(SkeletonGraph& skeleton) const
+  {
+    using Bundle = typename boost::vertex_bundle_type<SkeletonGraph>::type;
+    using Skeleton_point = typename std::decay<decltype(std::declval<Bundle&>().point)>::type;
+    skeleton.clear();
+    const std::size_t k = number_of_nodes();
+    for(std::size_t i = 0; i < k; ++i)
+    {
+      const auto s = boost::add_vertex(skeleton);
+      const double* p = core_->node_point(Index(i));
+      skeleton[s].point = Skeleton_point(p[0], p[1], p[2]);
+    }
+    for(const auto& e : edges()) boost::add_edge(e.first, e.second, skeleton);
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+      skeleton[core_->clustering().label(Index(i))].vertices.push_back(vertices_[i]);
+  }
+
+  /// Writes the node of every mesh vertex into `vertex_to_node`, a writable
+  /// property map from `vertex_descriptor` to `std::size_t` (the skeleton
+  /// vertex of `convert_to_skeleton()`).
+  template <class VertexToNodeMap>
+  void fill_vertex_to_node_map(VertexToNodeMap vertex_to_node) const
+  {
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+      put(vertex_to_node, vertices_[i], core_->clustering().label(Index(i)));
+  }
+  /// @}
+
+private:
+  using Index = Graph_contraction_skeleton::internal::Index;
+  using Core = Graph_contraction_skeleton::internal::Coupled_contraction_and_clustering;
+  using Vertex_index_map =
+    typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type;
+
+  template <class NP, class F>
+  void set_callback(const NP&, const F& f) { callback_ = f; }
+  template <class NP>
+  void set_callback(const NP&, internal_np::Param_not_found) {}
+
+  void check_settings() const
+  {
+    using Graph_contraction_skeleton::Invalid_input;
+    if(!(settings_.initial_seed_count >= 1))
+      throw Invalid_input("initial_seed_count must be at least 1");
+    if(!(settings_.reduction_ratio > 0 && settings_.reduction_ratio <= 1))
+      throw Invalid_input("reduction_ratio must be in (0, 1]");
+    if(!(settings_.eccentricity_weight >= 0) || !std::isfinite(settings_.eccentricity_weight))
+      throw Invalid_input("eccentricity_weight must be a finite non-negative number");
+    if(settings_.maximum_number_of_iterations == 0)
+      throw Invalid_input("maximum_number_of_iterations must be positive");
+  }
+
+  void read_mesh(const VertexPointMap& vpm)
+  {
+    vertex_index_ = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh_);
+    std::vector<double> xyz;
+    for(vertex_descriptor v : vertices(tmesh_))
+    {
+      put(vertex_index_, v, vertices_.size());
+      vertices_.push_back(v);
+      const auto& p = get(vpm, v);
+      xyz.push_back(CGAL::to_double(p.x()));
+      xyz.push_back(CGAL::to_double(p.y()));
+      xyz.push_back(CGAL::to_double(p.z()));
+    }
+    std::vector<std::vector<Index> > polygons;
+    polygons.reserve(num_faces(tmesh_));
+    for(auto f : faces(tmesh_))
+    {
+      polygons.emplace_back();
+      for(vertex_descriptor v : vertices_around_face(halfedge(f, tmesh_), tmesh_))
+        polygons.back().push_back(Index(get(vertex_index_, v)));
+    }
+    Graph_contraction_skeleton::internal::surface_graph_from_polygons(xyz, polygons, surface_, topology_);
+  }
+
+  std::vector<std::array<std::size_t, 3> > triangles(bool essential) const
+  {
+    const auto& G = core_->skeleton_graph();
+    const auto& src = essential ? G.essential : G.inessential;
+    std::vector<std::array<std::size_t, 3> > out;
+    for(const auto& t : src) out.push_back({t[0], t[1], t[2]});
+    return out;
+  }
+
+  const TriangleMesh& tmesh_;
+  Vertex_index_map vertex_index_;
+  std::vector<vertex_descriptor> vertices_;
+  Graph_contraction_skeleton::Settings settings_;
+  Graph_contraction_skeleton::internal::Surface_graph surface_;
+  Graph_contraction_skeleton::internal::Input_topology topology_;
+  std::unique_ptr<Core> core_;
+  std::function<bool(const Progress&)> callback_;
+  bool verbose_ = false;
+};
+
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,2 @@
+add_executable(skeletonize skeletonize.cpp)
+target_link_libraries(skeletonize PRIVATE CGAL::Graph_contraction_skeleton)
