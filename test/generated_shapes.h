@@ -17,13 +17,19 @@
 //     edge's first node to its second node. Polylines that meet at a node
 //     share that node's exact coordinates as their first/last sample, so a
 //     test can rebuild the skeleton graph by merging coincident end samples.
+//   * The radius of every sample is its distance to the generated mesh (the
+//     largest empty ball centred there): the tube radius along tubes (minus
+//     the chordal error of the triangulation, 1-4 %), the true local
+//     thickness at junctions.
 //
 // The parametric shapes (sphere, capsule, torus) are built vertex by vertex.
 // The tube shapes are the zero level set of a smooth union of capsule
 // distance fields, meshed with CGAL's Surface_mesher (Delaunay refinement).
 // The mesher is seeded with a fixed, computed set of surface points (instead
-// of its random default seeding), and the output mesh is assembled in a fixed
-// order, so every run produces the same mesh. Every meshed shape is checked
+// of its random default seeding), its triangulation carries time stamps (so
+// containers keyed by handles do not depend on memory addresses), and the
+// output mesh is assembled in a fixed order: every run, in any program,
+// produces the same mesh (checked bit-for-bit across processes and -O1/-O2). Every meshed shape is checked
 // (closed, manifold, one component, Euler characteristic == 2 - 2 genus) and
 // std::runtime_error is thrown if a check fails.
 //
@@ -35,24 +41,37 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
-#include <CGAL/Surface_mesh_default_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_3.h>
+#include <CGAL/Delaunay_triangulation_cell_base_with_circumcenter_3.h>
+#include <CGAL/Robust_circumcenter_traits_3.h>
+#include <CGAL/Surface_mesh_cell_base_3.h>
+#include <CGAL/Surface_mesh_default_criteria_3.h>
+#include <CGAL/Surface_mesh_vertex_base_3.h>
+#include <CGAL/Triangulation_data_structure_3.h>
 #include <CGAL/Complex_2_in_triangulation_3.h>
 #include <CGAL/make_surface_mesh.h>
 #include <CGAL/Implicit_surface_3.h>
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
-#include <CGAL/Polygon_mesh_processing/manifoldness.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <functional>
+#ifdef GCS_TEST_VERBOSE
+#include <iostream>
+#endif
 #include <limits>
 #include <map>
 #include <stdexcept>
@@ -88,6 +107,7 @@ struct Mesh_topology {
   int euler = 0;                  ///< V - E + F
   int genus = -1;                 ///< (2 - euler) / 2 for a closed single component, else -1
   double volume = 0;              ///< signed volume (closed meshes only, else 0)
+  double mean_edge = 0;           ///< mean edge length
 };
 
 inline Mesh_topology mesh_topology(const Mesh& m) {
@@ -97,15 +117,26 @@ inline Mesh_topology mesh_topology(const Mesh& m) {
   t.edges = m.number_of_edges();
   t.faces = m.number_of_faces();
   t.closed = CGAL::is_closed(m);
-  t.manifold = true;
-  for (Mesh::Vertex_index v : m.vertices())
-    if (PMP::is_non_manifold_vertex(v, m)) { t.manifold = false; break; }
+  // A vertex is manifold iff the fan walked around it from its halfedge
+  // visits all halfedges pointing to it (one umbrella).
+  {
+    std::vector<std::size_t> in_count(m.number_of_vertices() + m.number_of_removed_vertices(), 0);
+    for (Mesh::Halfedge_index h : m.halfedges()) ++in_count[std::size_t(m.target(h))];
+    t.manifold = true;
+    for (Mesh::Vertex_index v : m.vertices()) {
+      std::size_t fan = 0;
+      for (Mesh::Halfedge_index h : CGAL::halfedges_around_target(m.halfedge(v), m)) { (void)h; ++fan; }
+      if (fan != in_count[std::size_t(v)]) { t.manifold = false; break; }
+    }
+  }
   Mesh copy = m;  // connected_components needs a property map we don't want to leave behind
   auto fcc = copy.add_property_map<Mesh::Face_index, std::size_t>("f:gcs_cc", 0).first;
   t.components = PMP::connected_components(copy, fcc);
   t.euler = int(t.vertices) - int(t.edges) + int(t.faces);
   if (t.closed && t.components == 1 && (2 - t.euler) % 2 == 0) t.genus = (2 - t.euler) / 2;
   if (t.closed) t.volume = PMP::volume(m);
+  for (Mesh::Edge_index e : m.edges()) t.mean_edge += std::sqrt(CGAL::squared_distance(m.point(m.vertex(e, 0)), m.point(m.vertex(e, 1))));
+  if (t.edges > 0) t.mean_edge /= double(t.edges);
   return t;
 }
 
@@ -115,8 +146,6 @@ using Point = K::Point_3;
 using Vector = K::Vector_3;
 
 constexpr double pi = 3.14159265358979323846;
-
-inline double sq(double x) { return x * x; }
 
 /// Throws unless `m` is closed, manifold, connected, outward oriented and of genus `genus`.
 inline void require_topology(const Mesh& m, int genus, const std::string& name) {
@@ -132,8 +161,9 @@ inline void require_topology(const Mesh& m, int genus, const std::string& name) 
   if (!err.empty()) throw std::runtime_error("gcs_test::" + name + ":" + err);
 }
 
-/// Samples the segment [a,b] every ~`step` (both ends included) with constant radius r.
-inline Polyline_truth sample_segment(const Point& a, const Point& b, double r, double step) {
+/// Samples the segment [a,b] every ~`step` (both ends included, exactly
+/// `a` and `b`). Radii are left at 0; see measure_radii().
+inline Polyline_truth sample_segment(const Point& a, const Point& b, double step) {
   Polyline_truth pl;
   const double len = std::sqrt(CGAL::squared_distance(a, b));
   const int n = std::max(1, int(std::ceil(len / step - 1e-9)));
@@ -141,9 +171,24 @@ inline Polyline_truth sample_segment(const Point& a, const Point& b, double r, d
     if (i == 0) pl.points.push_back(a);
     else if (i == n) pl.points.push_back(b);
     else pl.points.push_back(a + (b - a) * (double(i) / n));
-    pl.radius.push_back(r);
+    pl.radius.push_back(0.0);
   }
   return pl;
+}
+
+/// Sets the radius of every skeleton sample to its distance to the mesh,
+/// i.e. the radius of the largest empty ball centred at the sample. Along a
+/// plain tube this is the tube radius (minus the tiny chordal error of the
+/// triangulation, 1-4 % here); at junctions it is the real local thickness.
+inline void measure_radii(Shape& sh) {
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>>;
+  Tree tree(faces(sh.mesh).first, faces(sh.mesh).second, sh.mesh);
+  tree.accelerate_distance_queries();
+  for (Polyline_truth& pl : sh.skeleton) {
+    pl.radius.resize(pl.points.size());
+    for (std::size_t i = 0; i < pl.points.size(); ++i) pl.radius[i] = std::sqrt(tree.squared_distance(pl.points[i]));
+  }
 }
 
 /// Signed distance field of a union of capsules, blended with an exponential
@@ -185,11 +230,16 @@ struct Capsule_union_field {
       d[i] = segment_distance(i, p);
       m = std::min(m, d[i]);
     }
+    // Terms further than 25 k above the minimum weigh < 1.4e-11 and are
+    // dropped; the minimum itself contributes exp(0) = 1.
+    const double cutoff = 25.0 * k;
     double s = 0;
-    const double cutoff = 40.0 * k;  // exp(-40) is far below double precision relevance
-    for (std::size_t i = 0; i < a.size(); ++i)
+    bool min_seen = false;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      if (d[i] == m && !min_seen) { min_seen = true; continue; }
       if (d[i] - m < cutoff) s += std::exp(-(d[i] - m) / k);
-    return m - k * std::log(s);
+    }
+    return s == 0 ? m : m - k * std::log1p(s);
   }
 };
 
@@ -223,6 +273,37 @@ inline std::pair<Vector, Vector> orthonormal_frame(const Vector& n) {
   return {u, v};
 }
 
+/// Adds a creation time stamp to a triangulation vertex or cell base.
+/// Handles of elements with time stamps are ordered by creation time instead
+/// of by memory address (CGAL's Compact_container / CC_iterator honour the
+/// Has_timestamp tag), so the std::set / std::map containers keyed by handles
+/// inside the Surface_mesher iterate in a reproducible order and the mesher
+/// output does not depend on where malloc happened to put things.
+template <class Base>
+class With_time_stamp : public Base {
+ public:
+  using Has_timestamp = CGAL::Tag_true;
+  using Base::Base;
+  template <class TDS2>
+  struct Rebind_TDS {
+    using Other = With_time_stamp<typename Base::template Rebind_TDS<TDS2>::Other>;
+  };
+  std::size_t time_stamp() const { return time_stamp_; }
+  void set_time_stamp(std::size_t ts) { time_stamp_ = ts; }
+
+ private:
+  std::size_t time_stamp_ = std::size_t(-1);
+};
+
+/// Same as CGAL::Surface_mesh_default_triangulation_3, plus time stamps.
+using Surface_mesher_traits = CGAL::Robust_circumcenter_traits_3<K>;
+using Deterministic_surface_mesher_triangulation = CGAL::Delaunay_triangulation_3<
+    Surface_mesher_traits,
+    CGAL::Triangulation_data_structure_3<
+        With_time_stamp<CGAL::Surface_mesh_vertex_base_3<Surface_mesher_traits>>,
+        With_time_stamp<CGAL::Delaunay_triangulation_cell_base_with_circumcenter_3<
+            Surface_mesher_traits, CGAL::Surface_mesh_cell_base_3<Surface_mesher_traits>>>>>;
+
 /// Meshes the zero level set of `field` with CGAL's Surface_mesher.
 /// `seeds` are points on the surface, at least one on every part of it; the
 /// mesher starts from them (no random initial points), which makes the run
@@ -231,7 +312,7 @@ inline std::pair<Vector, Vector> orthonormal_frame(const Vector& n) {
 template <class Field>
 Mesh mesh_implicit(const Field& field, const std::vector<Point>& seeds, const Point& center,
                    double radius, double cell) {
-  using Tr = CGAL::Surface_mesh_default_triangulation_3;
+  using Tr = Deterministic_surface_mesher_triangulation;
   using C2t3 = CGAL::Complex_2_in_triangulation_3<Tr>;
   using GT = Tr::Geom_traits;
   using Function = std::function<GT::FT(GT::Point_3)>;
@@ -247,10 +328,10 @@ Mesh mesh_implicit(const Field& field, const std::vector<Point>& seeds, const Po
   Surface surface(fn, GT::Sphere_3(center, radius * radius), 1e-6);
 
   // Criteria: minimum facet angle 30 deg; radius of the surface Delaunay ball
-  // of every facet <= 0.58 cell (gives mean edge length ~cell); distance
-  // between facet circumcenter and ball center <= 0.08 cell (refines the
-  // strongly curved fillets at junctions).
-  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30., 0.58 * cell, 0.08 * cell);
+  // of every facet <= 0.75 cell (measured: mean edge length ~= cell);
+  // distance between facet circumcenter and ball center <= 0.06 cell
+  // (refines the strongly curved fillets at junctions).
+  CGAL::Surface_mesh_default_criteria_3<Tr> criteria(30., 0.75 * cell, 0.06 * cell);
   CGAL::make_surface_mesh(c2t3, surface, criteria, CGAL::Manifold_tag(), 0 /* no random points */);
 
   // Assemble the mesh in triangulation order (deterministic), then orient.
@@ -258,8 +339,7 @@ Mesh mesh_implicit(const Field& field, const std::vector<Point>& seeds, const Po
   std::vector<std::array<std::size_t, 3>> triangles;
   {
     // Vertex numbering: order of first use while scanning facets in
-    // triangulation order (the map is only used for look-ups, so its
-    // pointer-based ordering does not leak into the result).
+    // triangulation order (the map is only used for look-ups).
     std::map<Tr::Vertex_handle, std::size_t> id;
     for (auto fit = tr.finite_facets_begin(); fit != tr.finite_facets_end(); ++fit) {
       if (!fit->first->is_facet_on_surface(fit->second)) continue;
@@ -289,7 +369,7 @@ Mesh mesh_implicit(const Field& field, const std::vector<Point>& seeds, const Po
 // 4), vertices projected on the sphere of radius `radius` centred at the
 // origin. 10*4^s + 2 vertices. Genus 0. The curve skeleton of a sphere is
 // degenerate: a single point (the centre), stored as one polyline with one
-// sample of radius `radius`. No leaves.
+// sample (radius ~= `radius`). No leaves.
 // ---------------------------------------------------------------------------
 inline Shape sphere(double radius = 1, int subdivisions = 3) {
   using namespace internal;
@@ -337,8 +417,9 @@ inline Shape sphere(double radius = 1, int subdivisions = 3) {
   for (const auto& f : tris) sh.mesh.add_face(vs[f[0]], vs[f[1]], vs[f[2]]);
   sh.genus = 0;
   sh.leaves = 0;
-  sh.skeleton.push_back(Polyline_truth{{Point(0, 0, 0)}, {radius}});
+  sh.skeleton.push_back(Polyline_truth{{Point(0, 0, 0)}, {0.0}});
   require_topology(sh.mesh, sh.genus, sh.name);
+  measure_radii(sh);
   return sh;
 }
 
@@ -350,7 +431,7 @@ inline Shape sphere(double radius = 1, int subdivisions = 3) {
 // resolution/4 latitude steps and the cylinder is split in rings spaced like
 // the ring edges (near-square quads). Genus 0. The true skeleton is the
 // segment between the hemisphere centres (the medial axis of the capsule),
-// with constant radius; 2 leaves.
+// sampled about every ring edge, radius ~= `radius`; 2 leaves.
 // ---------------------------------------------------------------------------
 inline Shape capsule(double length = 4, double radius = 0.5, int resolution = 32) {
   using namespace internal;
@@ -401,8 +482,9 @@ inline Shape capsule(double length = 4, double radius = 0.5, int resolution = 32
   }
   sh.genus = 0;
   sh.leaves = 2;
-  sh.skeleton.push_back(sample_segment(Point(0, 0, -h), Point(0, 0, h), radius, ring_edge));
+  sh.skeleton.push_back(sample_segment(Point(0, 0, -h), Point(0, 0, h), ring_edge));
   require_topology(m, sh.genus, sh.name);
+  measure_radii(sh);
   return sh;
 }
 
@@ -410,7 +492,7 @@ inline Shape capsule(double length = 4, double radius = 0.5, int resolution = 32
 // Torus: tube of radius r around the circle of radius R in the z = 0 plane,
 // centred at the origin; nu samples around the big circle, nv around the
 // tube. Genus 1. The true skeleton is the central circle (closed polyline of
-// nu + 1 samples, last == first), radius r; no leaves.
+// nu + 1 samples, last == first), radius ~= r; no leaves.
 // ---------------------------------------------------------------------------
 inline Shape torus(double R = 2, double r = 0.5, int nu = 64, int nv = 24) {
   using namespace internal;
@@ -444,10 +526,11 @@ inline Shape torus(double R = 2, double r = 0.5, int nu = 64, int nv = 24) {
   for (int i = 0; i <= nu; ++i) {
     const double u = 2 * pi * (i % nu) / nu;
     circle.points.push_back(Point(R * std::cos(u), R * std::sin(u), 0));
-    circle.radius.push_back(r);
+    circle.radius.push_back(0.0);
   }
   sh.skeleton.push_back(circle);
   require_topology(m, sh.genus, sh.name);
+  measure_radii(sh);
   return sh;
 }
 
@@ -455,16 +538,22 @@ inline Shape torus(double R = 2, double r = 0.5, int nu = 64, int nv = 24) {
 // Tube network: smooth union of capsules of radius edge_radius[e] around the
 // segments nodes[edges[e].first] -- nodes[edges[e].second], meshed from the
 // implicit function (see internal::Capsule_union_field; blend size
-// k = 0.25 * smallest radius). `cell` is the target edge length of the mesh
-// (choose it <= ~0.4 * smallest radius so thin tubes are resolved).
+// k = 0.25 * smallest radius). `cell` is the target (mean) edge length of the
+// mesh; <= ~0.5 * smallest radius is recommended (coarser, up to ~1 radius,
+// worked in tests; the topology is verified anyway). Roughly
+// V ~= 1.3 * (tube surface area) / cell^2 vertices; meshing runs at roughly
+// 4-8k vertices per second (-O2, one core).
 //
 // Requirements on the input: the graph is connected, segments only meet at
 // shared nodes, and tubes of non-adjacent segments do not touch (keep the
 // gaps larger than ~2 radii). Then the surface genus is the cycle rank
 // E - V + 1 of the graph, and the leaves are the nodes of degree 1.
-// Ground truth: one polyline per edge, sampled every ~cell, with the edge's
-// radius. Throws std::invalid_argument on bad input and std::runtime_error if
-// the meshed surface does not have the expected topology.
+// Ground truth: one polyline per edge (first node -> second node), sampled
+// every ~cell (radius: see measure_radii; = the edge radius away from
+// junctions, the real, larger thickness at junctions).
+// Throws std::invalid_argument on bad input and std::runtime_error if the
+// meshed surface does not have the expected topology after three
+// (deterministic) attempts.
 // ---------------------------------------------------------------------------
 inline Shape tube_network(const std::vector<K::Point_3>& nodes, const std::vector<std::pair<int, int>>& edges,
                           const std::vector<double>& edge_radius, double cell) {
@@ -516,41 +605,64 @@ inline Shape tube_network(const std::vector<K::Point_3>& nodes, const std::vecto
   bound += 2 * rmax + 2 * field.k + cell;
 
   // Seeds: on every tube, rings of 6 surface points, found by shooting rays
-  // from the axis, about one ring per tube diameter.
-  std::vector<Point> seeds;
-  for (std::size_t e = 0; e < edges.size(); ++e) {
-    const Point& a = nodes[edges[e].first];
-    const Point& b = nodes[edges[e].second];
-    const double r = edge_radius[e];
-    const double len = std::sqrt(CGAL::squared_distance(a, b));
-    const Vector dir = (b - a) / len;
-    const auto frame = orthonormal_frame(dir);
-    const int stations = std::max(1, int(std::ceil(len / (2 * r))));
-    for (int s = 0; s < stations; ++s) {
-      const Point c = a + (b - a) * ((s + 0.5) / stations);
-      for (int j = 0; j < 6; ++j) {
-        // Golden-angle twist between rings and edges: avoids symmetric,
-        // co-spherical seed configurations (Delaunay degeneracies).
-        const double ang = 2 * pi * j / 6 + 2.399963 * s + 0.7 * double(e);
-        const Vector ray = std::cos(ang) * frame.first + std::sin(ang) * frame.second;
+  // from the axis, about one ring per tube diameter, plus one point on every
+  // free end cap. `twist` rotates the rings (golden-angle steps between rings
+  // and edges avoid symmetric, co-spherical seed sets, i.e. Delaunay
+  // degeneracies).
+  auto make_seeds = [&](double twist) {
+    std::vector<Point> seeds;
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      const Point& a = nodes[edges[e].first];
+      const Point& b = nodes[edges[e].second];
+      const double r = edge_radius[e];
+      const double len = std::sqrt(CGAL::squared_distance(a, b));
+      const Vector dir = (b - a) / len;
+      const auto frame = orthonormal_frame(dir);
+      const int stations = std::max(1, int(std::ceil(len / (2 * r))));
+      for (int st = 0; st < stations; ++st) {
+        const Point c = a + (b - a) * ((st + 0.5) / stations);
+        for (int j = 0; j < 6; ++j) {
+          const double ang = 2 * pi * j / 6 + 2.399963 * st + 0.7 * double(e) + twist;
+          const Vector ray = std::cos(ang) * frame.first + std::sin(ang) * frame.second;
+          Point q;
+          if (ray_to_surface(field, c, ray, 0.25 * r, 2 * bound, q)) seeds.push_back(q);
+        }
+      }
+      for (int end = 0; end < 2; ++end) {
+        const int node = end == 0 ? edges[e].first : edges[e].second;
+        if (degree[node] != 1) continue;
         Point q;
-        if (ray_to_surface(field, c, ray, 0.25 * r, 2 * bound, q)) seeds.push_back(q);
+        if (ray_to_surface(field, nodes[node], end == 0 ? -dir : dir, 0.25 * r, 2 * bound, q))
+          seeds.push_back(q);
       }
     }
-    // Tip of a free end: a point on the hemispherical cap.
-    for (int end = 0; end < 2; ++end) {
-      const int node = end == 0 ? edges[e].first : edges[e].second;
-      if (degree[node] != 1) continue;
-      Point q;
-      if (ray_to_surface(field, nodes[node], end == 0 ? -dir : dir, 0.25 * r, 2 * bound, q)) seeds.push_back(q);
+    return seeds;
+  };
+
+  // Mesh, verify, and on failure retry deterministically: first with rotated
+  // seeds (in case of a degenerate configuration inside the mesher), then
+  // with a finer cell (in case the sampling was too coarse for the topology).
+  const double twists[3] = {0.0, 0.37, 0.0};
+  const double cell_scale[3] = {1.0, 1.0, 0.8};
+  std::string last_error;
+  bool ok = false;
+  for (int attempt = 0; attempt < 3 && !ok; ++attempt) {
+    try {
+      sh.mesh = mesh_implicit(field, make_seeds(twists[attempt]), center, bound, cell * cell_scale[attempt]);
+      require_topology(sh.mesh, sh.genus, sh.name);
+      ok = true;
+    } catch (const std::exception& ex) {  // CGAL::Failure_exception or std::runtime_error
+      last_error = ex.what();
+#ifdef GCS_TEST_VERBOSE
+      std::cerr << "gcs_test::tube_network: attempt " << attempt << " failed: " << last_error << "\n";
+#endif
     }
   }
-
-  sh.mesh = mesh_implicit(field, seeds, center, bound, cell);
-  require_topology(sh.mesh, sh.genus, sh.name);
+  if (!ok) throw std::runtime_error("gcs_test::tube_network: meshing failed after 3 attempts: " + last_error);
 
   for (std::size_t e = 0; e < edges.size(); ++e)
-    sh.skeleton.push_back(sample_segment(nodes[edges[e].first], nodes[edges[e].second], edge_radius[e], cell));
+    sh.skeleton.push_back(sample_segment(nodes[edges[e].first], nodes[edges[e].second], cell));
+  measure_radii(sh);
   return sh;
 }
 
@@ -565,7 +677,7 @@ inline Shape genus2() {
   std::vector<P> nodes = {P(0, 0, 0), P(2, 0, 0), P(4, 0, 0), P(0, 2, 0), P(2, 2, 0), P(4, 2, 0)};
   std::vector<std::pair<int, int>> edges = {{0, 1}, {1, 2}, {3, 4}, {4, 5}, {0, 3}, {1, 4}, {2, 5}};
   std::vector<double> radius(edges.size(), 0.3);
-  Shape sh = tube_network(nodes, edges, radius, 0.1);
+  Shape sh = tube_network(nodes, edges, radius, 0.09);
   sh.name = "genus2";
   return sh;
 }
@@ -587,7 +699,7 @@ inline Shape genus5() {
   std::vector<double> radius;
   for (int i = 0; i < 5; ++i) { edges.push_back({0, 1 + i}); radius.push_back(0.2); }
   for (int i = 0; i < 5; ++i) { edges.push_back({1 + i, 1 + (i + 1) % 5}); radius.push_back(0.25); }
-  Shape sh = tube_network(nodes, edges, radius, 0.08);
+  Shape sh = tube_network(nodes, edges, radius, 0.085);
   sh.name = "genus5";
   return sh;
 }
@@ -624,7 +736,7 @@ inline Shape tube_junction(int arms) {
     edges.push_back({0, i + 1});
     radii.push_back(radius[i]);
   }
-  Shape sh = tube_network(nodes, edges, radii, 0.08);
+  Shape sh = tube_network(nodes, edges, radii, 0.075);
   sh.name = "tube_junction_" + std::to_string(arms);
   return sh;
 }

@@ -29,8 +29,8 @@ int main() {
 
   int failures = 0;
   double total = 0;
-  std::printf("%-16s %7s %7s %5s %5s %6s %5s %6s %6s %6s %8s\n", "name", "V", "F", "genus", "want", "closed",
-              "comps", "volume", "leaves", "plines", "time[s]");
+  std::printf("%-16s %7s %7s %5s %5s %6s %5s %6s %6s %6s %8s %9s\n", "name", "V", "F", "genus", "want", "closed",
+              "comps", "volume", "leaves", "plines", "time[s]", "mean_edge");
   for (const auto& mk : makers) {
     const auto t0 = std::chrono::steady_clock::now();
     Shape s;
@@ -47,9 +47,9 @@ int main() {
     bool ok = t.closed && t.manifold && t.components == 1 && t.genus == s.genus && t.volume > 0 &&
               !s.skeleton.empty();
     for (const auto& pl : s.skeleton) ok = ok && !pl.points.empty() && pl.points.size() == pl.radius.size();
-    std::printf("%-16s %7zu %7zu %5d %5d %6s %5zu %6s %6d %6zu %8.3f%s\n", s.name.c_str(), t.vertices, t.faces,
+    std::printf("%-16s %7zu %7zu %5d %5d %6s %5zu %6s %6d %6zu %8.3f %9.4f%s\n", s.name.c_str(), t.vertices, t.faces,
                 t.genus, s.genus, t.closed ? "yes" : "NO", t.components, t.volume > 0 ? "+" : "-", s.leaves,
-                s.skeleton.size(), dt, ok ? "" : "  <-- FAIL");
+                s.skeleton.size(), dt, t.mean_edge, ok ? "" : "  <-- FAIL");
     if (!ok) ++failures;
   }
   std::printf("total build time %.3f s, %d failure(s)\n", total, failures);

@@ -114,6 +114,10 @@ Options parse(int argc, char** argv)
     else fail("more than one input file given ('" + o.input + "', '" + a + "')", true);
   }
   if(o.input.empty()) fail("no input file given", true);
+  if(!(o.initial_seeds >= 1)) fail("--initial-seeds must be at least 1", true);
+  if(!(o.reduction_ratio > 0 && o.reduction_ratio <= 1)) fail("--reduction-ratio must be in (0, 1]", true);
+  if(!(o.eccentricity_weight >= 0)) fail("--eccentricity-weight must be non-negative", true);
+  if(o.max_iterations == 0) fail("--max-iterations must be positive", true);
   if(o.prefix.empty())
   {
     std::string base = o.input.substr(o.input.find_last_of("/\\") + 1);

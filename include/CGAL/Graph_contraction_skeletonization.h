@@ -201,7 +201,8 @@ public:
   /// `run()`, the interior point that replaced a centroid lying outside).
   Point node_point(std::size_t i) const
   {
-    const double* p = core_->node_point(Index(i));
+    double p[3];
+    surface_.to_input(core_->node_point(Index(i)), p);
     return Point(p[0], p[1], p[2]);
   }
 
@@ -246,7 +247,8 @@ public:
     for(std::size_t i = 0; i < k; ++i)
     {
       const auto s = boost::add_vertex(skeleton);
-      const double* p = core_->node_point(Index(i));
+      double p[3];
+      surface_.to_input(core_->node_point(Index(i)), p);
       skeleton[s].point = Skeleton_point(p[0], p[1], p[2]);
     }
     for(const auto& e : edges()) boost::add_edge(e.first, e.second, skeleton);

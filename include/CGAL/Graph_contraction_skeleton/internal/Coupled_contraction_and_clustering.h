@@ -133,6 +133,8 @@ public:
     G_.build(surface_, clustering_);
     target_ = settings_.initial_seed_count;
     iterations_ = 0;
+    stalled_steps_ = 0;
+    fewest_nodes_ = G_.number_of_nodes();
     node_points_.clear();
   }
 
@@ -148,10 +150,18 @@ public:
   bool step()
   {
     if(G_.converged()) return false;
-    target_ = std::max(1., target_ * settings_.reduction_ratio);
+    // The seed target: the reduction ratio times the current node count,
+    // capped by the initial seed count. On a fine graph the greedy rule
+    // gives more seeds than that and contraction is fast; once the graph is
+    // down to a few hundred nodes, where clusters reach the size of the
+    // shape's parts, every iteration removes at most 1 - r of the nodes.
+    target_ = std::max(1., std::min(settings_.initial_seed_count,
+                                    settings_.reduction_ratio * double(G_.number_of_nodes())));
     const Seed_selection seeds = select_seeds(G_, std::size_t(std::lround(target_)), rng_);
+    const std::size_t before = G_.number_of_nodes();
     contract_graph(seeds);
     cluster_surface();
+    if(clustering_.number_of_clusters() == before && !dissolve_blocked_cluster()) split_multiple_contacts();
     G_.build(surface_, clustering_);
     node_points_.clear();
     ++iterations_;
@@ -162,16 +172,19 @@ public:
   /// restarts as needed. Fills `report`.
   void run(Skeletonization_report& report)
   {
-    const unsigned max_retries = 2;
+    const unsigned max_retries = 4;
     for(unsigned attempt = 0;; ++attempt)
     {
       report = Skeletonization_report();
       report.retries = attempt;
       if(attempt > 0) restart(settings_.random_seed + 7919u * attempt);
-      if(!iterate(report)) break;  // stopped by the callback
+      if(!iterate(report)) break;              // stopped by the callback
+      if(!G_.converged() && !stalled()) break;  // the caller's iteration limit
       certify_and_repair(report);
       evaluate(report);
-      if(report.topology_verified || attempt == max_retries || !report.converged) break;
+      bool closed_failure = false;
+      for(const auto& c : report.components) closed_failure = closed_failure || (c.closed && !c.verified);
+      if(!closed_failure || attempt == max_retries) break;
     }
     report.nodes_relocated = place_nodes_inside();
     evaluate(report);
@@ -253,20 +266,32 @@ public:
     for(auto& t : report.components)
     {
       t.cycle_rank = t.cycle_rank - long(t.nodes) + 1;
-      t.verified = t.closed && report.converged && t.cycle_rank == t.genus;
-      if(t.closed && !t.verified) all = false;
+      const bool isolated_vertex = t.vertices == 1;
+      t.verified = report.converged && (isolated_vertex ? t.nodes == 1 : t.closed && t.cycle_rank == t.genus);
+      all = all && t.verified;
     }
     report.topology_verified = all && report.converged;
+    // Insideness is a claim about closed components: every node of one lies
+    // strictly inside the shape.
     report.nodes_inside = true;
-    if(topo_.all_closed())
-      for(Index a = 0; a < G_.number_of_nodes(); ++a)
-        if(!depth_.is_strictly_inside(node_point(a))) { report.nodes_inside = false; break; }
-    if(!topo_.all_closed()) report.nodes_inside = false;
+    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+    {
+      const Component_topology& t = report.components[node_component[a]];
+      if(t.vertices == 1) continue;
+      if(!t.closed || !depth_.is_strictly_inside(node_point(a))) { report.nodes_inside = false; break; }
+    }
   }
 
 private:
   // Algorithm 1, line 6: Lloyd relaxation of G's nodes around the seeds
   // (Eq. 1), seeds pinned; nodes grouped together merge their clusters.
+  //
+  // A merge must not change the topology the skeleton will have: a group
+  // whose region would have positive genus (it swallows a handle), or that
+  // would touch another cluster along several separate stretches (a simple
+  // graph would lose the cycle between them), is undone. Lloyd moves on the
+  // surface keep every cluster's topology, so this is the one place where
+  // it could change.
   void contract_graph(const Seed_selection& seeds)
   {
     Lloyd_clustering groups(G_.graph);
@@ -277,63 +302,199 @@ private:
     energy.scale = mean_edge_ * mean_edge_;
     groups.relax(energy, &pinned, false, 50);
 
-    // Group ids after merging the pairs that unblock fully seeded triangles.
-    const std::size_t ng = groups.number_of_clusters();
-    Union_find merged(ng);
-    for(const auto& m : blocked_triangle_merges(pinned))
-      merged.unite(groups.label(m[0]), groups.label(m[1]));
-    std::vector<Index> compact(ng, no_index);
-    Index k = 0;
-    for(Index c = 0; c < ng; ++c)
-    {
-      const Index r = merged.find(c);
-      if(compact[r] == no_index) compact[r] = k++;
-      compact[c] = compact[r];
-    }
+    // group[c]: the new cluster of old cluster c.
+    const std::size_t old_k = clustering_.number_of_clusters();
+    std::vector<Index> group(old_k);
+    for(Index c = 0; c < old_k; ++c) group[c] = groups.label(c);
+    std::size_t k = groups.number_of_clusters();
+    undo_topology_changes(group, k);
+    merge_blocked_triangles(pinned, group, k);
+
     std::vector<Index> label = clustering_.labels();
-    for(Index& l : label) l = compact[groups.label(l)];
+    for(Index& l : label) l = group[l];
     clustering_.set_labels(std::move(label), k);
   }
 
-  // An inessential triangle whose three nodes are all seeds can never be
-  // contracted by Lloyd moves (seeds do not move). Such a triangle is undone
-  // by merging two of its nodes that share no essential triangle, so that
-  // every essential triangle survives (as a triangle on the merged node).
-  // Each node takes part in one merge per iteration at most.
-  std::vector<std::array<Index, 2> > blocked_triangle_merges(const std::vector<char>& seed) const
+  // Labels of the vertices if old cluster c becomes cluster group[c].
+  std::vector<Index> merged_labels(const std::vector<Index>& group) const
   {
-    std::vector<std::array<Index, 2> > merges;
-    std::vector<char> used(G_.number_of_nodes(), 0);
-    auto share_essential = [&](Index x, Index y) {
-      for(const auto& t : G_.essential)
-        if((t[0] == x || t[1] == x || t[2] == x) && (t[0] == y || t[1] == y || t[2] == y)) return true;
-      return false;
-    };
+    std::vector<Index> label = clustering_.labels();
+    for(Index& l : label) l = group[l];
+    return label;
+  }
+
+  // Splits back into their old clusters the groups that fail the topology
+  // test; renumbers the groups compactly.
+  void undo_topology_changes(std::vector<Index>& group, std::size_t& k) const
+  {
+    const std::size_t old_k = group.size();
+    std::vector<std::size_t> group_size(k, 0);
+    for(Index c = 0; c < old_k; ++c) ++group_size[group[c]];
+    const Region_topology after = region_topology(surface_, merged_labels(group), k);
+    std::vector<char> undo(k, 0);
+    for(Index c = 0; c < k; ++c)
+      if(after.genus[c] > 0) undo[c] = 1;
+    for(const auto& p : after.multi_contact)
+      for(Index c : p)
+        if(group_size[c] > 1) undo[c] = 1;
+    std::vector<Index> renumber(k, no_index);
+    Index next = 0;
+    for(Index c = 0; c < old_k; ++c)
+    {
+      const Index gc = group[c];
+      if(undo[gc]) group[c] = next++;
+      else
+      {
+        if(renumber[gc] == no_index) renumber[gc] = next++;
+        group[c] = renumber[gc];
+      }
+    }
+    k = next;
+  }
+
+  // An inessential triangle whose three nodes are all seeds can never be
+  // contracted by Lloyd moves (seeds do not move). Two of its nodes are
+  // merged instead: the pair of smallest area whose merge passes the
+  // topology test, which looks at the merged region only. A few merges per
+  // iteration: the surface clustering in between keeps them well shaped.
+  void merge_blocked_triangles(const std::vector<char>& seed, std::vector<Index>& group, std::size_t& k) const
+  {
+    std::vector<Index> label;
+    std::vector<std::vector<Index> > members;
+    std::vector<Index> scratch;
+    std::size_t merges = 0;
     for(const auto& t : G_.inessential)
     {
+      if(merges == max_blocked_merges) break;
       if(!seed[t[0]] || !seed[t[1]] || !seed[t[2]]) continue;
-      if(used[t[0]] || used[t[1]] || used[t[2]]) continue;
-      std::array<Index, 2> best = {no_index, no_index};
-      double best_area = 0;
-      for(int i = 0; i < 3; ++i)
+      if(label.empty())
       {
-        const Index x = t[i], y = t[(i + 1) % 3];
-        if(share_essential(x, y)) continue;
-        const double area = G_.cluster_area[x] + G_.cluster_area[y];
-        if(best[0] == no_index || area < best_area) { best = {x, y}; best_area = area; }
+        label = merged_labels(group);
+        members.assign(k, std::vector<Index>());
+        for(Index v = 0; v < label.size(); ++v) members[label[v]].push_back(v);
+        scratch.assign(surface_.edge_ends.size(), no_index);
       }
-      if(best[0] == no_index) continue;
-      used[best[0]] = used[best[1]] = 1;
-      merges.push_back(best);
+      std::array<std::array<Index, 2>, 3> pairs = {{{t[0], t[1]}, {t[1], t[2]}, {t[0], t[2]}}};
+      std::sort(pairs.begin(), pairs.end(), [&](const std::array<Index, 2>& a, const std::array<Index, 2>& b) {
+        return G_.cluster_area[a[0]] + G_.cluster_area[a[1]] < G_.cluster_area[b[0]] + G_.cluster_area[b[1]];
+      });
+      for(const auto& pr : pairs)
+      {
+        const Index x = group[pr[0]], y = group[pr[1]];
+        if(x == y) break;
+        std::vector<Index> region = members[x];
+        region.insert(region.end(), members[y].begin(), members[y].end());
+        if(!region_is_simple(surface_, label, x, y, region, scratch)) continue;
+        for(Index v : members[y]) label[v] = x;
+        members[x].swap(region);
+        members[y].clear();
+        for(Index& gc : group) if(gc == y) gc = x;
+        ++merges;
+        break;
+      }
     }
-    return merges;
+    if(merges == 0) return;
+    std::vector<Index> renumber(k, no_index);
+    Index next = 0;
+    for(Index& gc : group)
+    {
+      if(renumber[gc] == no_index) renumber[gc] = next++;
+      gc = renumber[gc];
+    }
+    k = next;
+  }
+
+  // When an iteration could not contract anything, an inessential triangle
+  // none of whose pairs may merge is undone by dissolving one of its
+  // clusters into its neighbours (each vertex joins the neighbouring cluster
+  // that reaches it first, breadth-first), provided the topology test
+  // passes. Returns whether a cluster was dissolved.
+  bool dissolve_blocked_cluster()
+  {
+    const std::size_t k = clustering_.number_of_clusters();
+    std::size_t tests = 0;
+    for(const auto& t : G_.inessential)
+      for(Index x : t)
+      {
+        if(++tests > 6) return false;
+        std::vector<Index> label = clustering_.labels();
+        if(!dissolve(label, x)) continue;
+        // Renumber: the last cluster takes x's place.
+        const Index last = Index(k - 1);
+        for(Index& l : label) if(l == last) l = x;
+        const Region_topology after = region_topology(surface_, label, k - 1);
+        bool ok = after.multi_contact.empty();
+        for(Index c = 0; c + 1 < k; ++c) ok = ok && after.genus[c] == 0;
+        if(!ok) continue;
+        clustering_.set_labels(std::move(label), k - 1);
+        return true;
+      }
+    return false;
+  }
+
+  // Gives the vertices of cluster x to the clusters around it.
+  bool dissolve(std::vector<Index>& label, Index x) const
+  {
+    std::vector<Index> queue;
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
+      if(label[v] != x)
+        for(const Index* p = surface_.neighbours_begin(v); p != surface_.neighbours_end(v); ++p)
+          if(label[*p] == x) { queue.push_back(v); break; }
+    if(queue.empty()) return false;
+    for(std::size_t h = 0; h < queue.size(); ++h)
+    {
+      const Index v = queue[h];
+      for(const Index* p = surface_.neighbours_begin(v); p != surface_.neighbours_end(v); ++p)
+        if(label[*p] == x) { label[*p] = label[v]; queue.push_back(*p); }
+    }
+    return true;
+  }
+
+  // Two clusters that touch along several separate stretches enclose a
+  // cycle that the simple graph G would lose (one edge for both contacts).
+  // The larger of the two is split, one piece per stretch (each piece grows
+  // from its stretch, breadth-first inside the cluster), so that the cycle
+  // runs through three or more clusters. Surface clustering can create such
+  // pairs; contraction never does (it is undone). Done only when an
+  // iteration could not contract anything: such a pair then blocks the
+  // triangles around it.
+  void split_multiple_contacts()
+  {
+    std::size_t k = clustering_.number_of_clusters();
+    const Region_topology topo = region_topology(surface_, clustering_.labels(), k);
+    if(topo.multi_contact.empty()) return;
+    std::vector<Index> label = clustering_.labels();
+    std::vector<char> split(k, 0);
+    std::vector<std::vector<std::vector<Index> > > sources(topo.multi_contact.size());
+    std::vector<char> first_side(topo.multi_contact.size(), 0);
+    for(std::size_t p = 0; p < topo.multi_contact.size(); ++p)
+    {
+      const Index a = topo.multi_contact[p][0], b = topo.multi_contact[p][1];
+      first_side[p] = clustering_.size(a) >= clustering_.size(b);
+    }
+    for(const auto& e : topo.stretch_edges)
+    {
+      auto& src = sources[e[0]];
+      if(src.size() <= e[1]) src.resize(e[1] + 1);
+      src[e[1]].push_back(first_side[e[0]] ? e[2] : e[3]);
+    }
+    Index next = Index(k);
+    for(std::size_t p = 0; p < topo.multi_contact.size(); ++p)
+    {
+      const Index c = first_side[p] ? topo.multi_contact[p][0] : topo.multi_contact[p][1];
+      if(split[c]) continue;  // one split per cluster per step
+      split[c] = 1;
+      split_cluster(surface_, label, c, sources[p], next);
+    }
+    clustering_.set_labels(std::move(label), next);
   }
 
   // Algorithm 1, line 7: Lloyd relaxation of the mesh vertices (Eq. 2),
   // by simple moves only, so no cluster changes its topology.
   void cluster_surface()
   {
-    Eccentric_acvd_energy energy(depth_, settings_.eccentricity_weight, 0.1, mean_weight_ * mean_edge_ * mean_edge_);
+    Eccentric_acvd_energy energy(depth_, normal_, settings_.eccentricity_weight, 0.1,
+                                 mean_weight_ * mean_edge_ * mean_edge_);
     clustering_.relax(energy, nullptr, true, 30);
   }
 
@@ -362,9 +523,11 @@ private:
   // Returns false when the callback asked to stop.
   bool iterate(Skeletonization_report& report)
   {
-    while(!G_.converged() && iterations_ < settings_.maximum_number_of_iterations)
+    while(!G_.converged() && iterations_ < settings_.maximum_number_of_iterations && !stalled())
     {
       step();
+      if(G_.number_of_nodes() < fewest_nodes_) { fewest_nodes_ = G_.number_of_nodes(); stalled_steps_ = 0; }
+      else ++stalled_steps_;
       if(callback_)
       {
         Progress p;
@@ -378,6 +541,9 @@ private:
     }
     return true;
   }
+
+  // Six iterations without a new smallest graph: the heuristic is stuck.
+  bool stalled() const { return stalled_steps_ >= 6; }
 
   void certify_and_repair(Skeletonization_report& report)
   {
@@ -419,6 +585,9 @@ private:
   {
     std::ostringstream s;
     if(report.stopped_by_callback) s << "stopped by the callback after " << report.iterations << " iterations; ";
+    else if(!report.converged && stalled())
+      s << "stalled after " << report.retries + 1 << " attempts: " << G_.inessential.size()
+        << " inessential triangles could not be contracted without changing the topology; ";
     else if(!report.converged)
       s << "did not converge within " << settings_.maximum_number_of_iterations
         << " iterations (" << G_.inessential.size() << " inessential triangles left); ";
@@ -428,7 +597,12 @@ private:
       if(t.closed && !t.verified)
         s << "component " << c << ": skeleton cycle rank " << t.cycle_rank << " but genus " << t.genus << "; ";
     }
-    if(!topo_.all_closed()) s << "the input has borders or isolated vertices: topology is not certified there; ";
+    for(Index c = 0; c < topo_.number_of_components; ++c)
+      if(!topo_.is_closed(c) && topo_.component_vertices[c] > 1)
+      {
+        s << "the input has borders: their components' topology and insideness are not certified; ";
+        break;
+      }
     report.message = s.str();
     if(report.message.size() >= 2) report.message.resize(report.message.size() - 2);
   }
@@ -442,6 +616,9 @@ private:
   CGAL::Random rng_;
   double target_ = 200;
   unsigned iterations_ = 0;
+  unsigned stalled_steps_ = 0;
+  static constexpr std::size_t max_blocked_merges = 4;
+  std::size_t fewest_nodes_ = 0;
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
   std::vector<double> node_points_;  // set by place_nodes_inside()

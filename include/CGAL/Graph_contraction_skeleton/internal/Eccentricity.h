@@ -36,6 +36,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <list>
@@ -57,24 +59,24 @@ public:
   using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> >;
 
   /// `flip[t]` is true for triangles whose orientation points inwards.
+  /// Triangles of zero area are left out of the tree.
   Interior_depth(const Surface_graph& g, const std::vector<char>& flip)
   {
-    triangles_.reserve(g.triangles.size());
-    normals_.reserve(3 * g.triangles.size());
+    std::vector<std::array<Index, 3> > ids;
     for(std::size_t t = 0; t < g.triangles.size(); ++t)
     {
-      const auto& f = g.triangles[t];
+      std::array<Index, 3> f = g.triangles[t];
+      if(!flip.empty() && flip[t]) std::swap(f[1], f[2]);
       const double *p = g.point(f[0]), *q = g.point(f[1]), *r = g.point(f[2]);
-      triangles_.emplace_back(Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2]), Point(r[0], r[1], r[2]));
-      double u[3], w[3], n[3];
-      for(int k = 0; k < 3; ++k) { u[k] = q[k] - p[k]; w[k] = r[k] - p[k]; }
-      n[0] = u[1] * w[2] - u[2] * w[1];
-      n[1] = u[2] * w[0] - u[0] * w[2];
-      n[2] = u[0] * w[1] - u[1] * w[0];
+      double n[3];
+      cross(p, q, r, n);
       const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-      const double s = (len > 0 ? 1. / len : 0.) * (flip.empty() || !flip[t] ? 1. : -1.);
-      for(int k = 0; k < 3; ++k) normals_.push_back(n[k] * s);
+      if(!(len > 0)) continue;
+      triangles_.emplace_back(Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2]), Point(r[0], r[1], r[2]));
+      ids.push_back(f);
+      for(int k = 0; k < 3; ++k) normals_.push_back(n[k] / len);
     }
+    compute_pseudo_normals(g, ids);
     if(!triangles_.empty())
     {
       tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
@@ -85,8 +87,12 @@ public:
   bool empty() const { return triangles_.empty(); }
 
   /// Signed depth of `c` (positive inside) and its gradient. `hint` is the
-  /// index of a nearby triangle or no_index; it is updated.
-  double depth(const double c[3], double gradient[3], Index& hint) const
+  /// index of a nearby triangle or no_index; it is updated. Within `flat` of
+  /// the surface the direction to the closest point, and which of the
+  /// triangles around a closest vertex is returned, are matters of rounding:
+  /// there the depth is measured along the outward unit `normal` given by
+  /// the caller instead.
+  double depth(const double c[3], double gradient[3], Index& hint, double flat, const double normal[3]) const
   {
     const Point q(c[0], c[1], c[2]);
     std::pair<Point, Iterator> hit;
@@ -99,15 +105,17 @@ public:
       hit = tree_->closest_point_and_primitive(q);
     const std::size_t t = std::size_t(hit.second - triangles_.begin());
     hint = Index(t);
-    const double* n = &normals_[3 * t];
+    const double* n = pseudo_normal(t, hit.first);
     double d[3] = {c[0] - hit.first.x(), c[1] - hit.first.y(), c[2] - hit.first.z()};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double side = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
+    if(len <= flat)
+    {
+      for(int k = 0; k < 3; ++k) gradient[k] = -normal[k];
+      return -(d[0] * normal[0] + d[1] * normal[1] + d[2] * normal[2]);
+    }
     const double sign = side > 0 ? -1. : 1.;
-    if(len > 0)
-      for(int k = 0; k < 3; ++k) gradient[k] = sign * d[k] / len;
-    else
-      for(int k = 0; k < 3; ++k) gradient[k] = -n[k];
+    for(int k = 0; k < 3; ++k) gradient[k] = sign * d[k] / len;
     return sign * len;
   }
 
@@ -155,8 +163,89 @@ public:
   }
 
 private:
+  static void cross(const double* p, const double* q, const double* r, double n[3])
+  {
+    double u[3], w[3];
+    for(int k = 0; k < 3; ++k) { u[k] = q[k] - p[k]; w[k] = r[k] - p[k]; }
+    n[0] = u[1] * w[2] - u[2] * w[1];
+    n[1] = u[2] * w[0] - u[0] * w[2];
+    n[2] = u[0] * w[1] - u[1] * w[0];
+  }
+
+  static void normalize(double* n)
+  {
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if(len > 0) for(int k = 0; k < 3; ++k) n[k] /= len;
+  }
+
+  // Angle-weighted pseudo-normals (Baerentzen and Aanaes 2005) of vertices
+  // and edges: the sign of (q - p) . N at the closest point p is exact
+  // whether p lies inside a triangle, on an edge or at a vertex.
+  void compute_pseudo_normals(const Surface_graph& g, const std::vector<std::array<Index, 3> >& ids)
+  {
+    const std::size_t m = ids.size();
+    vertex_normals_.assign(3 * g.number_of_vertices(), 0.);
+    corner_.assign(3 * m, 0);
+    edge_normals_.assign(9 * m, 0.);
+    std::vector<std::pair<std::array<Index, 2>, Index> > directed;
+    directed.reserve(3 * m);
+    for(Index t = 0; t < m; ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index a = ids[t][k], b = ids[t][(k + 1) % 3], c = ids[t][(k + 2) % 3];
+        corner_[3 * t + k] = a;
+        double u[3], w[3];
+        for(int j = 0; j < 3; ++j) { u[j] = g.point(b)[j] - g.point(a)[j]; w[j] = g.point(c)[j] - g.point(a)[j]; }
+        const double nu = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        const double nw = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+        const double cosine = nu > 0 && nw > 0 ? (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / (nu * nw) : 1.;
+        const double angle = std::acos(std::max(-1., std::min(1., cosine)));
+        for(int j = 0; j < 3; ++j) vertex_normals_[3 * a + j] += angle * normals_[3 * t + j];
+        directed.push_back({{a, b}, t});
+      }
+    for(std::size_t v = 0; v < g.number_of_vertices(); ++v) normalize(&vertex_normals_[3 * v]);
+    std::sort(directed.begin(), directed.end());
+    for(Index t = 0; t < m; ++t)
+      for(int k = 0; k < 3; ++k)
+      {
+        const Index a = ids[t][k], b = ids[t][(k + 1) % 3];
+        double* e = &edge_normals_[9 * t + 3 * k];
+        for(int j = 0; j < 3; ++j) e[j] = normals_[3 * t + j];
+        auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(std::array<Index, 2>{b, a}, Index(0)));
+        if(it != directed.end() && it->first[0] == b && it->first[1] == a)
+          for(int j = 0; j < 3; ++j) e[j] += normals_[3 * it->second + j];
+        normalize(e);
+      }
+  }
+
+  // The pseudo-normal at point p of triangle t: the face's, an edge's or a
+  // vertex's, by p's barycentric coordinates.
+  const double* pseudo_normal(std::size_t t, const Point& p) const
+  {
+    const Triangle& tr = triangles_[t];
+    const K::Vector_3 v0 = tr[1] - tr[0], v1 = tr[2] - tr[0], v2 = p - tr[0];
+    const double d00 = v0 * v0, d01 = v0 * v1, d11 = v1 * v1, d20 = v2 * v0, d21 = v2 * v1;
+    const double den = d00 * d11 - d01 * d01;
+    if(!(den > 0)) return &normals_[3 * t];
+    const double l1 = (d11 * d20 - d01 * d21) / den, l2 = (d00 * d21 - d01 * d20) / den;
+    const double l[3] = {1 - l1 - l2, l1, l2};
+    const double tiny = 1e-7;
+    int zeros = 0, nonzero = 0, zero = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      if(l[k] < tiny) { ++zeros; zero = k; }
+      else nonzero = k;
+    }
+    if(zeros == 0) return &normals_[3 * t];
+    if(zeros == 1) return &edge_normals_[9 * t + 3 * ((zero + 1) % 3)];  // the edge opposite corner `zero`
+    return &vertex_normals_[3 * std::size_t(corner_[3 * t + nonzero])];
+  }
+
   std::vector<Triangle> triangles_;
-  std::vector<double> normals_;
+  std::vector<double> normals_;         // per kept triangle, unit, outward
+  std::vector<double> edge_normals_;    // per kept triangle, 3 edges (corner k to k+1)
+  std::vector<double> vertex_normals_;  // per vertex, angle-weighted
+  std::vector<Index> corner_;           // per kept triangle, its 3 vertex ids
   std::unique_ptr<Tree> tree_;
 };
 
@@ -164,8 +253,11 @@ private:
 class Eccentric_acvd_energy
 {
 public:
-  Eccentric_acvd_energy(const Interior_depth& depth, double lambda, double epsilon, double scale)
-    : depth_(depth), lambda_(lambda), eps2_over_pi_(epsilon * epsilon / M_PI), scale_(scale)
+  /// `vertex_normals`: 3 per vertex, unit, outward.
+  Eccentric_acvd_energy(const Interior_depth& depth, const std::vector<double>& vertex_normals, double lambda,
+                        double epsilon, double scale)
+    : depth_(depth), vertex_normal_(vertex_normals), lambda_(lambda), eps2_over_pi_(epsilon * epsilon / M_PI),
+      scale_(scale)
   {}
 
   double tolerance() const { return 1e-12 * scale_; }
@@ -173,24 +265,35 @@ public:
   void begin_sweep(const Lloyd_clustering& c)
   {
     const std::size_t k = c.number_of_clusters();
-    if(cache_.size() != k) cache_.assign(k, Cache());
     if(lambda_ == 0 || depth_.empty()) return;
+    if(cache_.size() != k)
+    {
+      cache_.assign(k, Cache());
+      normal_sum_.assign(3 * k, 0.);
+      const auto& g = c.graph();
+      for(Index v = 0; v < g.number_of_vertices(); ++v)
+        for(int m = 0; m < 3; ++m) normal_sum_[3 * c.label(v) + m] += g.weight[v] * vertex_normal_[3 * v + m];
+    }
+    // A cluster's depth is queried again when its vertex set has changed
+    // since the last query, on sweeps 0, 1, 2, 4, 8, ... (in between, the
+    // first-order model serves): a combinatorial rule, so that the decisions
+    // do not hinge on rounding, as a threshold on how far the centroid moved
+    // would.
+    const unsigned sweep = sweep_++;
+    if(sweep > 2 && (sweep & (sweep - 1)) != 0) return;
     for(Index j = 0; j < k; ++j)
     {
       Cache& e = cache_[j];
+      if(e.valid && !e.changed) continue;
       double x[3];
       c.centroid(j, x);
-      if(e.valid)
-      {
-        const double dx = x[0] - e.c[0], dy = x[1] - e.c[1], dz = x[2] - e.c[2];
-        const double moved2 = dx * dx + dy * dy + dz * dz;
-        const double e2 = eps2_over_pi_ * c.weight(j);
-        const double reach = 0.2 * std::max(std::abs(e.D), std::sqrt(e2));
-        if(moved2 <= reach * reach) continue;
-      }
-      e.D = depth_.depth(x, e.g, e.hint);
+      double nrm[3] = {normal_sum_[3 * j], normal_sum_[3 * j + 1], normal_sum_[3 * j + 2]};
+      const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      for(int m = 0; m < 3; ++m) nrm[m] = len > 0 ? nrm[m] / len : 0.;
+      e.D = depth_.depth(x, e.g, e.hint, 0.1 * std::sqrt(eps2_over_pi_ * c.weight(j)), nrm);
       for(int m = 0; m < 3; ++m) e.c[m] = x[m];
       e.valid = true;
+      e.changed = false;
     }
   }
 
@@ -205,7 +308,18 @@ public:
     return d;
   }
 
-  void moved(const Lloyd_clustering&, Index, Index, Index) {}
+  void moved(const Lloyd_clustering& c, Index v, Index a, Index b)
+  {
+    if(cache_.empty()) return;
+    const double w = c.graph().weight[v];
+    for(int m = 0; m < 3; ++m)
+    {
+      normal_sum_[3 * a + m] -= w * vertex_normal_[3 * v + m];
+      normal_sum_[3 * b + m] += w * vertex_normal_[3 * v + m];
+    }
+    cache_[a].changed = true;
+    cache_[b].changed = true;
+  }
 
   /// The eccentricity term of cluster j as it is now.
   double term(const Lloyd_clustering& c, Index j) const
@@ -223,6 +337,7 @@ private:
     double D = 0;
     Index hint = no_index;
     bool valid = false;
+    bool changed = false;
   };
 
   double current_depth(Index j, const double x[3]) const
@@ -256,6 +371,9 @@ private:
   }
 
   const Interior_depth& depth_;
+  const std::vector<double>& vertex_normal_;
+  std::vector<double> normal_sum_;  // per cluster: sum of weight * vertex normal
+  unsigned sweep_ = 0;
   double lambda_;
   double eps2_over_pi_;
   double scale_;

@@ -37,7 +37,61 @@ struct Surface_graph
   std::vector<Link_kind> link;         ///< order of each vertex's neighbour list
   std::vector<std::array<Index, 3> > triangles;  ///< may be empty
 
+  /// Coordinates are stored as (input - origin) * unit, with unit a power of
+  /// two near 1 / (bounding box diagonal): the arithmetic then sees the same
+  /// numbers, up to rounding, whatever the input's position and scale.
+  double origin[3] = {0, 0, 0};
+  double unit = 1;
+  void to_input(const double* p, double out[3]) const
+  {
+    for(int k = 0; k < 3; ++k) out[k] = p[k] / unit + origin[k];
+  }
+
+  /// Edge indices, filled by index_edges(): the endpoints of every edge
+  /// (smaller first), the edge of every neighbour slot (aligned with
+  /// `neighbours`) and the three edges of every triangle (edge k joins
+  /// corners k and k + 1).
+  std::vector<std::array<Index, 2> > edge_ends;
+  std::vector<Index> neighbour_edge;
+  std::vector<std::array<Index, 3> > triangle_edges;
+  std::vector<Index> triangle_begin;    ///< CSR offsets of vertex_triangles, size n+1
+  std::vector<Index> vertex_triangles;  ///< the triangles around each vertex
+
   std::size_t number_of_vertices() const { return weight.size(); }
+
+  Index edge(Index u, Index w) const
+  {
+    for(Index i = neighbour_begin[u]; i < neighbour_begin[u + 1]; ++i)
+      if(neighbours[i] == w) return neighbour_edge[i];
+    return Index(-1);
+  }
+
+  void index_edges()
+  {
+    const std::size_t n = neighbour_begin.empty() ? 0 : neighbour_begin.size() - 1;
+    edge_ends.clear();
+    neighbour_edge.assign(neighbours.size(), Index(-1));
+    for(Index u = 0; u < n; ++u)
+      for(Index i = neighbour_begin[u]; i < neighbour_begin[u + 1]; ++i)
+      {
+        const Index w = neighbours[i];
+        if(w < u) continue;
+        const Index e = Index(edge_ends.size());
+        edge_ends.push_back({u, w});
+        neighbour_edge[i] = e;
+        for(Index j = neighbour_begin[w]; j < neighbour_begin[w + 1]; ++j)
+          if(neighbours[j] == u) neighbour_edge[j] = e;
+      }
+    triangle_edges.resize(triangles.size());
+    for(std::size_t t = 0; t < triangles.size(); ++t)
+      for(int k = 0; k < 3; ++k) triangle_edges[t][k] = edge(triangles[t][k], triangles[t][(k + 1) % 3]);
+    triangle_begin.assign(n + 1, 0);
+    for(const auto& t : triangles) for(Index v : t) ++triangle_begin[v + 1];
+    for(std::size_t v = 0; v < n; ++v) triangle_begin[v + 1] += triangle_begin[v];
+    vertex_triangles.assign(triangle_begin[n], 0);
+    std::vector<Index> fill(triangle_begin.begin(), triangle_begin.end() - 1);
+    for(Index t = 0; t < triangles.size(); ++t) for(Index v : triangles[t]) vertex_triangles[fill[v]++] = t;
+  }
   std::size_t degree(Index v) const { return neighbour_begin[v + 1] - neighbour_begin[v]; }
   const Index* neighbours_begin(Index v) const { return neighbours.data() + neighbour_begin[v]; }
   const Index* neighbours_end(Index v) const { return neighbours.data() + neighbour_begin[v + 1]; }

@@ -120,6 +120,176 @@ inline Topology_certificate certify(const Surface_graph& g, const std::vector<In
   return cert;
 }
 
+/// Genus of every cluster region (the union of its vertices' dual cells) on
+/// a closed surface, for any clustering, triple faces allowed: genus =
+/// (2 - chi - b) / 2, with chi = V - E + F of the cluster's induced
+/// subcomplex and b the number of its boundary curves. A boundary curve is
+/// traced through cut edges, each seen from each of its two sides: inside a
+/// face, the two cut edges at a corner of the cluster are consecutive on its
+/// boundary. Clusters touching a mesh border are reported as genus 0.
+/// Also lists the pairs of clusters whose contact falls into several
+/// separate arcs or circles: a simple graph would keep one edge for them and
+/// lose the cycle they enclose.
+struct Region_topology
+{
+  std::vector<long> genus;                        ///< per cluster
+  std::vector<std::array<Index, 2> > multi_contact;  ///< pairs touching along several arcs or circles
+  /// For every cut edge between the clusters of a multi-contact pair:
+  /// (pair index, stretch index, endpoint in pair[0], endpoint in pair[1]).
+  std::vector<std::array<Index, 4> > stretch_edges;
+};
+
+inline Region_topology region_topology(const Surface_graph& g, const std::vector<Index>& label, std::size_t k)
+{
+  const std::size_t n = g.number_of_vertices();
+  const std::size_t ne = g.edge_ends.size();
+  std::vector<long> chi(k, 0);
+  for(Index v = 0; v < n; ++v) ++chi[label[v]];
+  for(const auto& e : g.edge_ends)
+    if(label[e[0]] == label[e[1]]) --chi[label[e[0]]];
+  // Element 2e is edge e seen from its first endpoint's cluster, 2e + 1 from
+  // the other's; only cut edges' elements are used.
+  auto element = [&](Index e, Index from) { return 2 * e + (from == g.edge_ends[e][0] ? 0 : 1); };
+  Union_find boundary(2 * ne);
+  Union_find contact(ne);  // cut edges of one pair, joined along their common boundary
+  std::vector<char> touches_border(k, 0);
+  for(Index v = 0; v < n; ++v)
+    if(g.link[v] != Link_kind::cycle) touches_border[label[v]] = 1;
+  for(std::size_t t = 0; t < g.triangles.size(); ++t)
+  {
+    const auto& f = g.triangles[t];
+    const auto& fe = g.triangle_edges[t];  // fe[c] joins corners c and c + 1
+    const Index l[3] = {label[f[0]], label[f[1]], label[f[2]]};
+    if(l[0] == l[1] && l[1] == l[2]) { ++chi[l[0]]; continue; }
+    if(l[0] == l[1] || l[1] == l[2] || l[0] == l[2])
+    {
+      // Two labels: the face's two cut edges are one stretch of contact.
+      const int odd = l[0] == l[1] ? 2 : (l[1] == l[2] ? 0 : 1);
+      contact.unite(fe[odd], fe[(odd + 2) % 3]);
+    }
+    for(int c = 0; c < 3; ++c)
+    {
+      // At corner c: its edge to corner c + 1 is fe[c], to corner c + 2 is
+      // fe[c + 2]; the far edge, between c + 1 and c + 2, is fe[c + 1].
+      const Index a = f[c], b = f[(c + 1) % 3], d = f[(c + 2) % 3];
+      const Index ab = fe[c], ad = fe[(c + 2) % 3], bd = fe[(c + 1) % 3];
+      const bool cut_b = l[(c + 1) % 3] != l[c], cut_d = l[(c + 2) % 3] != l[c];
+      if(cut_b && cut_d) boundary.unite(element(ab, a), element(ad, a));
+      else if(cut_b) boundary.unite(element(ab, a), element(bd, d));   // d is inside, b outside
+      else if(cut_d) boundary.unite(element(ad, a), element(bd, b));   // b is inside, d outside
+    }
+  }
+  std::vector<long> loops(k, 0);
+  std::vector<std::array<Index, 2> > pairs;
+  for(Index e = 0; e < ne; ++e)
+  {
+    const Index u = g.edge_ends[e][0], w = g.edge_ends[e][1];
+    if(label[u] == label[w]) continue;
+    if(boundary.find(2 * e) == 2 * e) ++loops[label[u]];
+    if(boundary.find(2 * e + 1) == 2 * e + 1) ++loops[label[w]];
+    if(contact.find(e) == e) pairs.push_back({std::min(label[u], label[w]), std::max(label[u], label[w])});
+  }
+  Region_topology out;
+  out.genus.assign(k, 0);
+  for(Index c = 0; c < k; ++c)
+    out.genus[c] = touches_border[c] ? 0 : (2 - chi[c] - loops[c]) / 2;
+  std::sort(pairs.begin(), pairs.end());
+  for(std::size_t i = 1; i < pairs.size(); ++i)
+    if(pairs[i] == pairs[i - 1] && (out.multi_contact.empty() || out.multi_contact.back() != pairs[i]))
+      out.multi_contact.push_back(pairs[i]);
+  if(out.multi_contact.empty()) return out;
+  std::vector<Index> stretch(ne, no_index);
+  std::vector<Index> stretches_of_pair(out.multi_contact.size(), 0);
+  for(Index e = 0; e < ne; ++e)
+  {
+    const Index u = g.edge_ends[e][0], w = g.edge_ends[e][1];
+    const Index a = label[u], b = label[w];
+    if(a == b) continue;
+    const std::array<Index, 2> key = {std::min(a, b), std::max(a, b)};
+    auto it = std::lower_bound(out.multi_contact.begin(), out.multi_contact.end(), key);
+    if(it == out.multi_contact.end() || *it != key) continue;
+    const Index pair_index = Index(it - out.multi_contact.begin());
+    const Index r = contact.find(e);
+    if(stretch[r] == no_index) stretch[r] = stretches_of_pair[pair_index]++;
+    const Index in_first = a == key[0] ? u : w;
+    const Index in_second = in_first == u ? w : u;
+    out.stretch_edges.push_back({pair_index, stretch[r], in_first, in_second});
+  }
+  return out;
+}
+
+/// The topology test of one region only, in time proportional to its size:
+/// whether the union R of the clusters `a` and `b` (a == b for a single
+/// cluster) has genus 0 and touches every other cluster along one stretch at
+/// most. `members` lists R's vertices. Regions on a mesh border pass.
+/// `scratch` must have one entry per edge, all no_index; it is left so.
+inline bool region_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
+                             const std::vector<Index>& members, std::vector<Index>& scratch)
+{
+  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
+  for(Index v : members)
+    if(g.link[v] != Link_kind::cycle) return true;
+  long chi = long(members.size());
+  std::vector<Index> cut;  // local cut edges, scratch[e] = local index
+  for(Index v : members)
+  {
+    for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
+    {
+      const Index w = g.neighbours[i], e = g.neighbour_edge[i];
+      if(in(w)) { if(v < w) --chi; }
+      else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
+    }
+  }
+  Union_find boundary(cut.size()), contact(cut.size());
+  for(Index v : members)
+    for(Index j = g.triangle_begin[v]; j < g.triangle_begin[v + 1]; ++j)
+    {
+      const Index t = g.vertex_triangles[j];
+      const auto& f = g.triangles[t];
+      const auto& fe = g.triangle_edges[t];
+      // Visit each face once, from its first corner in R.
+      int first = 0;
+      while(!in(f[first])) ++first;
+      if(f[first] != v) continue;
+      const bool r[3] = {in(f[0]), in(f[1]), in(f[2])};
+      const int inside = int(r[0]) + int(r[1]) + int(r[2]);
+      if(inside == 3) { ++chi; continue; }
+      if(inside == 2)
+      {
+        // The corner outside: its two edges are one stretch of R's boundary.
+        const int o = !r[0] ? 0 : (!r[1] ? 1 : 2);
+        const Index e1 = scratch[fe[o]], e2 = scratch[fe[(o + 2) % 3]];
+        boundary.unite(e1, e2);
+        contact.unite(e1, e2);  // the face has two labels: R and the outside corner's
+      }
+      else
+      {
+        // One corner in R: its two edges are consecutive on R's boundary;
+        // they touch one cluster along one stretch if the two other corners
+        // share a label.
+        const int c = r[0] ? 0 : (r[1] ? 1 : 2);
+        const Index e1 = scratch[fe[c]], e2 = scratch[fe[(c + 2) % 3]];
+        boundary.unite(e1, e2);
+        if(label[f[(c + 1) % 3]] == label[f[(c + 2) % 3]]) contact.unite(e1, e2);
+      }
+    }
+  long loops = 0;
+  std::vector<Index> stretch_owner;  // the outside cluster of each contact stretch
+  for(Index i = 0; i < cut.size(); ++i)
+  {
+    if(boundary.find(i) == i) ++loops;
+    if(contact.find(i) == i)
+    {
+      const auto& e = g.edge_ends[cut[i]];
+      stretch_owner.push_back(in(e[0]) ? label[e[1]] : label[e[0]]);
+    }
+  }
+  for(Index e : cut) scratch[e] = no_index;
+  if((2 - chi - loops) / 2 != 0) return false;
+  std::sort(stretch_owner.begin(), stretch_owner.end());
+  return std::adjacent_find(stretch_owner.begin(), stretch_owner.end()) == stretch_owner.end();
+}
+
 /// Splits cluster `c` into the Voronoi regions (breadth-first, inside the
 /// cluster) of the given source sets; the first region keeps label `c`, the
 /// others get new labels from `next_label` on. Every region is connected.

@@ -82,6 +82,32 @@ private:
   std::vector<Index> parent_;
 };
 
+/// Fills g.xyz with the points in the frame of their bounding box: centred,
+/// scaled by a power of two to a diagonal between 1/2 and 2.
+inline void normalize_coordinates(const std::vector<double>& points, Surface_graph& g)
+{
+  const std::size_t n = points.size() / 3;
+  g.xyz.resize(points.size());
+  if(n == 0) return;
+  double lo[3], hi[3];
+  for(int k = 0; k < 3; ++k) lo[k] = hi[k] = points[k];
+  for(std::size_t v = 0; v < n; ++v)
+    for(int k = 0; k < 3; ++k)
+    {
+      lo[k] = std::min(lo[k], points[3 * v + k]);
+      hi[k] = std::max(hi[k], points[3 * v + k]);
+    }
+  double diag2 = 0;
+  for(int k = 0; k < 3; ++k)
+  {
+    g.origin[k] = 0.5 * (lo[k] + hi[k]);
+    diag2 += (hi[k] - lo[k]) * (hi[k] - lo[k]);
+  }
+  g.unit = diag2 > 0 ? std::ldexp(1., -int(std::lround(0.5 * std::log2(diag2)))) : 1.;
+  for(std::size_t v = 0; v < n; ++v)
+    for(int k = 0; k < 3; ++k) g.xyz[3 * v + k] = (points[3 * v + k] - g.origin[k]) * g.unit;
+}
+
 /// Builds `g` from `points` (3 per vertex) and `polygons`; fills `topo`.
 /// Throws Invalid_input on faces of fewer than three distinct vertices,
 /// indices out of range, non-manifold edges or vertices, and inconsistent
@@ -93,10 +119,10 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
   const std::size_t n = points.size() / 3;
   g = Surface_graph();
   topo = Input_topology();
-  g.xyz = points;
   for(double x : points)
     if(!std::isfinite(x))
       throw Invalid_input("a vertex has a coordinate that is not a finite number (NaN or infinity)");
+  normalize_coordinates(points, g);
 
   // Triangles (fan triangulation of larger polygons).
   for(std::size_t f = 0; f < polygons.size(); ++f)
@@ -206,6 +232,7 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
   for(Index v = 0; v < n; ++v) g.neighbour_begin[v + 1] = g.neighbour_begin[v] + Index(order[v].size());
   g.neighbours.reserve(g.neighbour_begin[n]);
   for(Index v = 0; v < n; ++v) g.neighbours.insert(g.neighbours.end(), order[v].begin(), order[v].end());
+  g.index_edges();
 
   // Area weights.
   g.weight.assign(n, 0.);

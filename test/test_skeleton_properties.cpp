@@ -1,0 +1,182 @@
+// The guarantees of the package on closed meshes: topology, mapping,
+// insideness, determinism, invariance. Shapes generated in code and CGAL's
+// sample meshes.
+#define BOOST_TEST_MODULE skeleton_properties
+#include <boost/test/unit_test.hpp>
+
+#include "generated_shapes.h"
+#include "skeleton_checks.h"
+
+#include <CGAL/Aff_transformation_3.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/transform.h>
+#include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
+#include <CGAL/extract_graph_contraction_skeleton.h>
+
+#include <cmath>
+#include <string>
+
+namespace gcs = CGAL::Graph_contraction_skeleton;
+using Mesh = gcs_test::Mesh;
+using Skeleton = CGAL::Graph_contraction_skeletonization<Mesh>::Skeleton;
+using Node_map = Mesh::Property_map<Mesh::Vertex_index, std::size_t>;
+
+namespace {
+
+struct Result
+{
+  Skeleton skeleton;
+  Node_map node;
+  gcs::Skeletonization_report report;
+};
+
+Result skeletonize(Mesh& mesh, unsigned seed = 0)
+{
+  Result r;
+  r.node = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:test_node", 0).first;
+  r.report = CGAL::extract_graph_contraction_skeleton(mesh, r.skeleton, r.node, gcs::parameters::random_seed(seed));
+  return r;
+}
+
+Mesh read_cgal_mesh(const std::string& name)
+{
+  const std::string path = std::string(GCS_CGAL_MESHES) + "/" + name;
+  Mesh mesh;
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh),
+                        "cannot read " << path << " (install libcgal-demo and re-run cmake)");
+  return mesh;
+}
+
+// Every guarantee on a closed connected mesh of genus g.
+void check_closed_shape(const std::string& name, Mesh& mesh, long genus)
+{
+  BOOST_TEST_CONTEXT(name)
+  {
+    BOOST_TEST_REQUIRE(CGAL::is_closed(mesh));
+    Result r = skeletonize(mesh);
+    BOOST_TEST(gcs_test::mapping_violation(mesh, r.skeleton, r.node) == "");
+    BOOST_TEST(gcs_test::skeleton_components(r.skeleton) == 1u);
+    BOOST_TEST(gcs_test::cycle_rank(r.skeleton) == genus);
+    BOOST_TEST(r.report.converged);
+    BOOST_TEST(r.report.topology_verified);
+    BOOST_TEST(r.report.message == "");
+    BOOST_TEST(gcs_test::fraction_inside(mesh, r.skeleton) == 1.0);
+    BOOST_TEST(r.report.nodes_inside);
+    BOOST_TEST_MESSAGE(name << ": " << num_vertices(mesh) << " vertices, " << boost::num_vertices(r.skeleton)
+                            << " nodes, " << r.report.iterations << " iterations, " << r.report.repairs
+                            << " repairs, " << r.report.retries << " retries");
+  }
+}
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(generated_shapes)
+
+BOOST_AUTO_TEST_CASE(sphere_capsule_torus)
+{
+  for(gcs_test::Shape s : {gcs_test::sphere(), gcs_test::capsule(), gcs_test::torus()})
+    check_closed_shape(s.name, s.mesh, s.genus);
+}
+
+BOOST_AUTO_TEST_CASE(genus_2_and_5)
+{
+  for(gcs_test::Shape s : {gcs_test::genus2(), gcs_test::genus5()})
+    check_closed_shape(s.name, s.mesh, s.genus);
+}
+
+BOOST_AUTO_TEST_CASE(tube_junctions)
+{
+  for(int arms = 3; arms <= 6; ++arms)
+  {
+    gcs_test::Shape s = gcs_test::tube_junction(arms);
+    check_closed_shape(s.name, s.mesh, s.genus);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(cgal_meshes)
+
+BOOST_AUTO_TEST_CASE(elephant_eight_knot)
+{
+  for(auto m : {std::make_pair("elephant.off", 3L), std::make_pair("eight.off", 2L), std::make_pair("knot1.off", 1L)})
+  {
+    Mesh mesh = read_cgal_mesh(m.first);
+    BOOST_TEST(gcs_test::mesh_genus(mesh) == m.second);
+    check_closed_shape(m.first, mesh, m.second);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
+{
+  for(const char* name : {"hand.off", "dino.off", "armadillo.off"})
+  {
+    Mesh mesh = read_cgal_mesh(name);
+    check_closed_shape(name, mesh, gcs_test::mesh_genus(mesh));
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+BOOST_AUTO_TEST_SUITE(reproducibility)
+
+// Same input and seed: the identical skeleton, to the last bit.
+BOOST_AUTO_TEST_CASE(same_seed_same_skeleton)
+{
+  Mesh a = read_cgal_mesh("elephant.off"), b = read_cgal_mesh("elephant.off");
+  Result ra = skeletonize(a, 5), rb = skeletonize(b, 5);
+  BOOST_TEST_REQUIRE(boost::num_vertices(ra.skeleton) == boost::num_vertices(rb.skeleton));
+  BOOST_TEST_REQUIRE(boost::num_edges(ra.skeleton) == boost::num_edges(rb.skeleton));
+  for(auto n : CGAL::make_range(vertices(ra.skeleton)))
+  {
+    BOOST_TEST(ra.skeleton[n].point == rb.skeleton[n].point);
+    BOOST_TEST(ra.skeleton[n].vertices.size() == rb.skeleton[n].vertices.size());
+  }
+  for(Mesh::Vertex_index v : a.vertices()) BOOST_TEST_REQUIRE(ra.node[v] == rb.node[v]);
+  // Another seed is allowed to differ but must be just as valid.
+  Result rc = skeletonize(a, 6);
+  BOOST_TEST(gcs_test::cycle_rank(rc.skeleton) == 3);
+}
+
+// Scaled by 1000 and rotated: the same skeleton, transformed. The result is
+// compared as a partition of the vertices (node counts, edges, vertex sets)
+// and by node positions after undoing the transformation.
+BOOST_AUTO_TEST_CASE(scale_and_rotation_invariance)
+{
+  for(const char* name : {"elephant.off", "knot1.off"})
+  {
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh a = read_cgal_mesh(name);
+      Mesh b = a;
+      const double c = std::cos(0.7), s = std::sin(0.7);  // rotation about (1,1,1)/sqrt(3), then scale
+      const double ux = 1 / std::sqrt(3.);
+      auto R = [&](int i, int j) {
+        const double u[3] = {ux, ux, ux};
+        const double cross[3][3] = {{0, -u[2], u[1]}, {u[2], 0, -u[0]}, {-u[1], u[0], 0}};
+        return 1000 * ((i == j ? c : 0) + s * cross[i][j] + (1 - c) * u[i] * u[j]);
+      };
+      const CGAL::Aff_transformation_3<gcs_test::K> T(R(0, 0), R(0, 1), R(0, 2), 12.5, R(1, 0), R(1, 1), R(1, 2),
+                                                      -3.0, R(2, 0), R(2, 1), R(2, 2), 7.25);
+      CGAL::Polygon_mesh_processing::transform(T, b);
+      Result ra = skeletonize(a), rb = skeletonize(b);
+      BOOST_TEST(boost::num_vertices(ra.skeleton) == boost::num_vertices(rb.skeleton));
+      BOOST_TEST(boost::num_edges(ra.skeleton) == boost::num_edges(rb.skeleton));
+      std::size_t same = 0;
+      for(Mesh::Vertex_index v : a.vertices()) same += ra.node[v] == rb.node[v];
+      BOOST_TEST(same == num_vertices(a));
+      const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(a);
+      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                    CGAL::square(box.zmax() - box.zmin()));
+      double worst = 0;
+      if(boost::num_vertices(ra.skeleton) == boost::num_vertices(rb.skeleton))
+        for(auto n : CGAL::make_range(vertices(ra.skeleton)))
+          worst = std::max(worst, std::sqrt(CGAL::squared_distance(T.transform(ra.skeleton[n].point),
+                                                                   rb.skeleton[n].point)) / 1000 / diag);
+      BOOST_TEST(worst < 1e-9, "largest node displacement / diagonal: " << worst);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
