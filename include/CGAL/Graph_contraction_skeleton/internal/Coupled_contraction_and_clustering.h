@@ -217,13 +217,13 @@ public:
       double* c = &node_points_[3 * std::size_t(a)];
       if(depth_.is_strictly_inside(c)) continue;
       const std::size_t stride = std::max<std::size_t>(1, members[a].size() / 64);
-      double best[3], best_d2 = std::numeric_limits<double>::infinity();
+      double best[3] = {0, 0, 0}, best_d2 = std::numeric_limits<double>::infinity();
       for(std::size_t i = 0; i < members[a].size(); i += stride)
       {
         const Index v = members[a][i];
         const double* x = surface_.point(v);
         const double dir[3] = {-normal_[3 * v], -normal_[3 * v + 1], -normal_[3 * v + 2]};
-        double y[3];
+        double y[3] = {0, 0, 0};
         if(!depth_.first_hit(x, dir, 1e-9 * mean_edge_, y)) continue;
         const double m[3] = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2])};
         const double d2 = (m[0] - c[0]) * (m[0] - c[0]) + (m[1] - c[1]) * (m[1] - c[1]) + (m[2] - c[2]) * (m[2] - c[2]);
@@ -458,11 +458,16 @@ private:
   // pairs; contraction never does (it is undone). Done only when an
   // iteration could not contract anything: such a pair then blocks the
   // triangles around it.
-  void split_multiple_contacts()
+  std::size_t split_multiple_contacts()
   {
     std::size_t k = clustering_.number_of_clusters();
     const Region_topology topo = region_topology(surface_, clustering_.labels(), k);
-    if(topo.multi_contact.empty()) return;
+    if(topo.multi_contact.empty()) return 0;
+    // Components with borders are left alone: their contacts may run from
+    // border to border.
+    std::vector<char> closed(k, 1);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
+      if(!topo_.is_closed(topo_.component[v])) closed[clustering_.label(v)] = 0;
     std::vector<Index> label = clustering_.labels();
     std::vector<char> split(k, 0);
     std::vector<std::vector<std::vector<Index> > > sources(topo.multi_contact.size());
@@ -479,14 +484,17 @@ private:
       src[e[1]].push_back(first_side[e[0]] ? e[2] : e[3]);
     }
     Index next = Index(k);
+    std::size_t splits = 0;
     for(std::size_t p = 0; p < topo.multi_contact.size(); ++p)
     {
       const Index c = first_side[p] ? topo.multi_contact[p][0] : topo.multi_contact[p][1];
-      if(split[c]) continue;  // one split per cluster per step
+      if(split[c] || !closed[c]) continue;  // one split per cluster per step
       split[c] = 1;
       split_cluster(surface_, label, c, sources[p], next);
+      ++splits;
     }
-    clustering_.set_labels(std::move(label), next);
+    if(splits > 0) clustering_.set_labels(std::move(label), next);
+    return splits;
   }
 
   // Algorithm 1, line 7: Lloyd relaxation of the mesh vertices (Eq. 2),
@@ -545,40 +553,42 @@ private:
   // Six iterations without a new smallest graph: the heuristic is stuck.
   bool stalled() const { return stalled_steps_ >= 6; }
 
+  // The certificate (Topology_certificate.h): once no face has three
+  // clusters, the skeleton of a closed component of genus g has g cycles
+  // iff every cluster has genus 0 and every adjacent pair shares one circle.
+  // A violation is repaired by splitting the cluster it names, and the
+  // iterations go on from there.
   void certify_and_repair(Skeletonization_report& report)
   {
     for(int round = 0; round < 8 && G_.converged(); ++round)
     {
-      std::size_t k = clustering_.number_of_clusters();
-      Topology_certificate cert = certify(surface_, clustering_.labels(), k);
-      restrict_to_closed_components(cert);
-      if(cert.holds() || !cert.applicable) return;
-      std::vector<Index> label = clustering_.labels();
-      const std::size_t splits = repair(surface_, label, k, cert);
+      const std::size_t splits = split_multiple_contacts() + split_positive_genus();
       if(splits == 0) return;
       report.repairs += unsigned(splits);
-      clustering_.set_labels(std::move(label), k);
       cluster_surface();
       G_.build(surface_, clustering_);
       if(!iterate(report)) return;
     }
   }
 
-  // The certificate speaks of closed surfaces; clusters of components with
-  // borders are left out of it.
-  void restrict_to_closed_components(Topology_certificate& cert) const
+  // Splits every cluster of a closed component whose region has positive
+  // genus in two (two far-apart vertices grow the halves). Returns the
+  // number of clusters split.
+  std::size_t split_positive_genus()
   {
-    if(!cert.applicable || topo_.all_closed()) return;
-    const std::vector<Index>& label = clustering_.labels();
-    std::vector<char> open(clustering_.number_of_clusters(), 0);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
-      if(!topo_.is_closed(topo_.component[v])) open[label[v]] = 1;
-    for(Index c = 0; c < open.size(); ++c) if(open[c]) cert.cluster_genus[c] = 0;
-    for(auto& p : cert.pairs) if(open[p[0]]) p[2] = 1;
-    cert.multi_circle_vertices.erase(
-      std::remove_if(cert.multi_circle_vertices.begin(), cert.multi_circle_vertices.end(),
-                     [&](const std::array<Index, 3>& m) { return open[cert.pairs[m[0]][0]] != 0; }),
-      cert.multi_circle_vertices.end());
+    const std::size_t k = clustering_.number_of_clusters();
+    const Region_topology topo = region_topology(surface_, clustering_.labels(), k);
+    std::vector<Index> label = clustering_.labels();
+    Index next = Index(k);
+    std::size_t splits = 0;
+    for(Index c = 0; c < k; ++c)
+      if(topo.genus[c] > 0)
+      {
+        split_cluster(surface_, label, c, far_pair(surface_, label, c), next);
+        ++splits;
+      }
+    if(splits > 0) clustering_.set_labels(std::move(label), next);
+    return splits;
   }
 
   void compose_message(Skeletonization_report& report) const
@@ -597,6 +607,8 @@ private:
       if(t.closed && !t.verified)
         s << "component " << c << ": skeleton cycle rank " << t.cycle_rank << " but genus " << t.genus << "; ";
     }
+    if(!report.nodes_inside && topo_.all_closed())
+      s << "some nodes could not be placed strictly inside the shape (the mesh may be too coarse or too thin); ";
     for(Index c = 0; c < topo_.number_of_components; ++c)
       if(!topo_.is_closed(c) && topo_.component_vertices[c] > 1)
       {
