@@ -122,9 +122,13 @@ public:
 
   void set_callback(Callback cb) { callback_ = std::move(cb); }
 
-  /// Back to Algorithm 1, lines 1-3: one cluster per vertex.
-  void restart(unsigned seed)
+  /// Back to Algorithm 1, lines 1-3: one cluster per vertex. `attempt` > 0
+  /// makes the contraction gentler: the part 1 - r of nodes an iteration
+  /// may remove shrinks by 0.6 per attempt, and the seed cap doubles.
+  void restart(unsigned seed, unsigned attempt = 0)
   {
+    ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, double(attempt));
+    seed_cap_ = settings_.initial_seed_count * std::pow(2., double(attempt));
     rng_ = CGAL::Random(seed);
     const std::size_t n = surface_.number_of_vertices();
     std::vector<Index> id(n);
@@ -155,8 +159,7 @@ public:
     // gives more seeds than that and contraction is fast; once the graph is
     // down to a few hundred nodes, where clusters reach the size of the
     // shape's parts, every iteration removes at most 1 - r of the nodes.
-    target_ = std::max(1., std::min(settings_.initial_seed_count,
-                                    settings_.reduction_ratio * double(G_.number_of_nodes())));
+    target_ = std::max(1., std::min(seed_cap_, ratio_ * double(G_.number_of_nodes())));
     const Seed_selection seeds = select_seeds(G_, std::size_t(std::lround(target_)), rng_);
     const std::size_t before = G_.number_of_nodes();
     contract_graph(seeds);
@@ -177,7 +180,7 @@ public:
     {
       report = Skeletonization_report();
       report.retries = attempt;
-      if(attempt > 0) restart(settings_.random_seed + 7919u * attempt);
+      if(attempt > 0) restart(settings_.random_seed + 7919u * attempt, attempt);
       if(!iterate(report)) break;              // stopped by the callback
       if(!G_.converged() && !stalled()) break;  // the caller's iteration limit
       certify_and_repair(report);
@@ -627,6 +630,7 @@ private:
   Skeleton_graph G_;
   CGAL::Random rng_;
   double target_ = 200;
+  double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
   static constexpr std::size_t max_blocked_merges = 4;
