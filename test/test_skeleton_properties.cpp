@@ -9,7 +9,12 @@
 
 #include <CGAL/Aff_transformation_3.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/random_perturbation.h>
+#include <CGAL/Polygon_mesh_processing/remesh.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
+#include <CGAL/Surface_mesh_simplification/Policies/Edge_collapse/Count_ratio_stop_predicate.h>
+#include <CGAL/Surface_mesh_simplification/edge_collapse.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
@@ -114,6 +119,40 @@ BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
   {
     Mesh mesh = read_cgal_mesh(name);
     check_closed_shape(name, mesh, gcs_test::mesh_genus(mesh));
+  }
+}
+
+// Noisy, remeshed and coarsened copies keep every guarantee.
+BOOST_AUTO_TEST_CASE(noisy_remeshed_and_coarse_copies)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  for(auto m : {std::make_pair("elephant.off", 3L), std::make_pair("knot1.off", 1L), std::make_pair("hand.off", 0L)})
+  {
+    const Mesh original = read_cgal_mesh(m.first);
+    double mean_edge = 0;
+    for(auto e : original.edges()) mean_edge += PMP::edge_length(e, original);
+    mean_edge /= double(original.number_of_edges());
+    {
+      Mesh noisy = original;
+      PMP::random_perturbation(noisy, 0.02 * mean_edge, CGAL::parameters::random_seed(1));
+      check_closed_shape(std::string(m.first) + " with 2% noise", noisy, m.second);
+    }
+    for(double factor : {0.5, 2.0})
+    {
+      Mesh remeshed = original;
+      PMP::isotropic_remeshing(faces(remeshed), factor * mean_edge, remeshed,
+                               CGAL::parameters::number_of_iterations(3));
+      remeshed.collect_garbage();
+      check_closed_shape(std::string(m.first) + " remeshed at " + std::to_string(factor) + " x edge length",
+                         remeshed, m.second);
+    }
+    {
+      Mesh coarse = original;
+      CGAL::Surface_mesh_simplification::Count_ratio_stop_predicate<Mesh> stop(0.25);
+      CGAL::Surface_mesh_simplification::edge_collapse(coarse, stop);
+      coarse.collect_garbage();
+      check_closed_shape(std::string(m.first) + " simplified to a quarter", coarse, m.second);
+    }
   }
 }
 
