@@ -42,7 +42,9 @@ struct Settings
   double reduction_ratio = 0.7;
   /// Weight `lambda` of the eccentricity term of Eq. 2 (0 disables it).
   double eccentricity_weight = 1.0;
-  /// Outer iterations at most, including those spent after repairs.
+  /// Outer iterations at most, including those spent after repairs. A run
+  /// that reaches it stops there; a retry after a stall (which contracts
+  /// more gently) may take (k + 1) times as many in its k-th attempt.
   unsigned maximum_number_of_iterations = 100;
   /// Seed of the random choices (ties in greedy seed selection, random fill).
   unsigned random_seed = 0;
@@ -122,13 +124,16 @@ public:
 
   void set_callback(Callback cb) { callback_ = std::move(cb); }
 
-  /// Back to Algorithm 1, lines 1-3: one cluster per vertex. `attempt` > 0
-  /// makes the contraction gentler: the part 1 - r of nodes an iteration
-  /// may remove shrinks by 0.6 per attempt, and the seed cap doubles.
+  /// Back to Algorithm 1, lines 1-3: one cluster per vertex. Retries
+  /// alternate between another seed and a gentler contraction: at level
+  /// attempt / 2, the part 1 - r of nodes an iteration may remove shrinks by
+  /// 0.6 per level and the seed cap doubles.
   void restart(unsigned seed, unsigned attempt = 0)
   {
-    ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, double(attempt));
-    seed_cap_ = settings_.initial_seed_count * std::pow(2., double(attempt));
+    const double level = double(attempt / 2);
+    ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, level);
+    seed_cap_ = settings_.initial_seed_count * std::pow(2., level);
+    iteration_cap_ = settings_.maximum_number_of_iterations * (attempt / 2 + 1);
     rng_ = CGAL::Random(seed);
     const std::size_t n = surface_.number_of_vertices();
     std::vector<Index> id(n);
@@ -182,7 +187,7 @@ public:
       report.retries = attempt;
       if(attempt > 0) restart(settings_.random_seed + 7919u * attempt, attempt);
       if(!iterate(report)) break;              // stopped by the callback
-      if(!G_.converged() && !stalled()) break;  // the caller's iteration limit
+      if(!G_.converged() && !stalled() && attempt == 0) break;  // the caller's iteration limit
       certify_and_repair(report);
       evaluate(report);
       bool closed_failure = false;
@@ -534,7 +539,7 @@ private:
   // Returns false when the callback asked to stop.
   bool iterate(Skeletonization_report& report)
   {
-    while(!G_.converged() && iterations_ < settings_.maximum_number_of_iterations && !stalled())
+    while(!G_.converged() && iterations_ < iteration_cap_ && !stalled())
     {
       step();
       if(G_.number_of_nodes() < fewest_nodes_) { fewest_nodes_ = G_.number_of_nodes(); stalled_steps_ = 0; }
@@ -602,7 +607,7 @@ private:
       s << "stalled after " << report.retries + 1 << " attempts: " << G_.inessential.size()
         << " inessential triangles could not be contracted without changing the topology; ";
     else if(!report.converged)
-      s << "did not converge within " << settings_.maximum_number_of_iterations
+      s << "did not converge within " << iteration_cap_
         << " iterations (" << G_.inessential.size() << " inessential triangles left); ";
     for(std::size_t c = 0; c < report.components.size(); ++c)
     {
@@ -631,6 +636,7 @@ private:
   CGAL::Random rng_;
   double target_ = 200;
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
+  unsigned iteration_cap_ = 100;          // of the current attempt
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
   static constexpr std::size_t max_blocked_merges = 4;
