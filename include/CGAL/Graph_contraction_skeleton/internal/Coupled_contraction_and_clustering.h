@@ -180,7 +180,7 @@ public:
   /// restarts as needed. Fills `report`.
   void run(Skeletonization_report& report)
   {
-    const unsigned max_retries = 4;
+    const unsigned max_retries = 6;
     for(unsigned attempt = 0;; ++attempt)
     {
       report = Skeletonization_report();
