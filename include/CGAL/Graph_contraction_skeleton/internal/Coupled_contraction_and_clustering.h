@@ -12,6 +12,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/node_placement.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Topology_certificate.h>
 #include <CGAL/Graph_contraction_skeleton/internal/seed_selection.h>
@@ -206,44 +207,16 @@ public:
     return node_points_.size() == 3 * G_.number_of_nodes() ? &node_points_[3 * std::size_t(a)] : G_.graph.point(a);
   }
 
-  /// On closed components, a node whose centroid is not strictly inside is
-  /// moved to the inside point nearest to it among the midpoints of inward
-  /// chords from its cluster's vertices (along the inward vertex normal to
-  /// the first surface hit). Returns the number of nodes moved.
+  /// On closed components, moves inside the shape every node whose centroid
+  /// is not strictly inside (node_placement.h). Returns the number moved.
   std::size_t place_nodes_inside()
   {
-    const std::size_t k = G_.number_of_nodes();
     node_points_.assign(G_.graph.xyz.begin(), G_.graph.xyz.end());
-    if(depth_.empty()) return 0;
-    const std::vector<Index>& label = clustering_.labels();
-    std::vector<std::vector<Index> > members(k);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v) members[label[v]].push_back(v);
-    std::size_t moved = 0;
-    for(Index a = 0; a < k; ++a)
-    {
-      if(members[a].empty() || !topo_.is_closed(topo_.component[members[a][0]])) continue;
-      double* c = &node_points_[3 * std::size_t(a)];
-      if(depth_.is_strictly_inside(c)) continue;
-      const std::size_t stride = std::max<std::size_t>(1, members[a].size() / 64);
-      double best[3] = {0, 0, 0}, best_d2 = std::numeric_limits<double>::infinity();
-      for(std::size_t i = 0; i < members[a].size(); i += stride)
-      {
-        const Index v = members[a][i];
-        const double* x = surface_.point(v);
-        const double dir[3] = {-normal_[3 * v], -normal_[3 * v + 1], -normal_[3 * v + 2]};
-        double y[3] = {0, 0, 0};
-        if(!depth_.first_hit(x, dir, 1e-9 * mean_edge_, y)) continue;
-        const double m[3] = {0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2])};
-        const double d2 = (m[0] - c[0]) * (m[0] - c[0]) + (m[1] - c[1]) * (m[1] - c[1]) + (m[2] - c[2]) * (m[2] - c[2]);
-        if(d2 < best_d2 && depth_.is_strictly_inside(m)) { best_d2 = d2; for(int j = 0; j < 3; ++j) best[j] = m[j]; }
-      }
-      if(best_d2 < std::numeric_limits<double>::infinity())
-      {
-        for(int j = 0; j < 3; ++j) c[j] = best[j];
-        ++moved;
-      }
-    }
-    return moved;
+    std::vector<char> closed(G_.number_of_nodes(), 1);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
+      if(!topo_.is_closed(topo_.component[v])) closed[clustering_.label(v)] = 0;
+    return move_nodes_inside(surface_, clustering_.labels(), closed, depth_, normal_, 1e-9 * mean_edge_,
+                             node_points_);
   }
 
   /// Topology, insideness and convergence of the current state.
