@@ -94,11 +94,12 @@ public:
       \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{initial_seed_count}
-      \cgalParamDescription{initial target number of seeds `N_seeds`}
+      \cgalParamDescription{cap `N_seeds` on the seed target of an iteration}
       \cgalParamDefault{200}
     \cgalParamNEnd
     \cgalParamNBegin{reduction_ratio}
-      \cgalParamDescription{factor `r` in (0, 1] applied to the target seed count per iteration}
+      \cgalParamDescription{factor `r` in (0, 1]: the seed target is `r` times the current node
+                            count, capped by `initial_seed_count`}
       \cgalParamDefault{0.7}
     \cgalParamNEnd
     \cgalParamNBegin{eccentricity_weight}

@@ -34,7 +34,8 @@ using CGAL::parameters::verbose;
 using CGAL::parameters::vertex_point_map;
 
 /// \ingroup PkgGraphContractionSkeletonNamedParameters
-/// Initial target number of seeds `N_seeds` of Algorithm 1 (a positive number, default 200).
+/// Cap on the seed target of an iteration, the `N_seeds` of Algorithm 1 (at least 1, default 200):
+/// the target is `reduction_ratio` times the current node count, but no more than this.
 template <typename T>
 CGAL::Named_function_parameters<T, internal_np::initial_seed_count_t> initial_seed_count(const T& t)
 {
@@ -42,7 +43,8 @@ CGAL::Named_function_parameters<T, internal_np::initial_seed_count_t> initial_se
 }
 
 /// \ingroup PkgGraphContractionSkeletonNamedParameters
-/// Ratio `r` by which the target seed count shrinks per iteration (in (0, 1], default 0.7).
+/// Ratio `r` of Algorithm 1 (in (0, 1], default 0.7): the seed target is `r` times the current
+/// node count, capped by `initial_seed_count`.
 template <typename T>
 CGAL::Named_function_parameters<T, internal_np::reduction_ratio_t> reduction_ratio(const T& t)
 {

@@ -35,11 +35,13 @@ namespace Graph_contraction_skeleton {
 /// The parameters of Algorithm 1, with their defaults.
 struct Settings
 {
-  /// Initial target seed count `N_seeds` (paper: 200); multiplied by
-  /// `reduction_ratio` before each iteration. Seeds forced by the rules of
-  /// seed selection are kept even beyond it.
+  /// Cap `N_seeds` on the seed target of an iteration, which is otherwise
+  /// `reduction_ratio` times the current number of nodes (paper: 200). Seeds
+  /// forced by the rules of seed selection are kept even beyond it.
   double initial_seed_count = 200;
-  /// `r` of Algorithm 1 (paper: 0.7), in (0, 1].
+  /// `r` of Algorithm 1 (paper: 0.7), in (0, 1]: once the graph is small
+  /// enough for the cap not to bind, an iteration keeps at least this
+  /// fraction of the nodes as seeds.
   double reduction_ratio = 0.7;
   /// Weight `lambda` of the eccentricity term of Eq. 2 (0 disables it).
   double eccentricity_weight = 1.0;
@@ -141,7 +143,6 @@ public:
     for(Index v = 0; v < n; ++v) id[v] = v;
     clustering_.set_labels(std::move(id), n);
     G_.build(surface_, clustering_);
-    target_ = settings_.initial_seed_count;
     iterations_ = 0;
     stalled_steps_ = 0;
     fewest_nodes_ = G_.number_of_nodes();
@@ -165,8 +166,8 @@ public:
     // gives more seeds than that and contraction is fast; once the graph is
     // down to a few hundred nodes, where clusters reach the size of the
     // shape's parts, every iteration removes at most 1 - r of the nodes.
-    target_ = std::max(1., std::min(seed_cap_, ratio_ * double(G_.number_of_nodes())));
-    const Seed_selection seeds = select_seeds(G_, std::size_t(std::lround(target_)), rng_);
+    const double target = std::max(1., std::min(seed_cap_, ratio_ * double(G_.number_of_nodes())));
+    const Seed_selection seeds = select_seeds(G_, std::size_t(std::lround(target)), rng_);
     const std::size_t before = G_.number_of_nodes();
     contract_graph(seeds);
     cluster_surface();
@@ -607,7 +608,6 @@ private:
   Lloyd_clustering clustering_;
   Skeleton_graph G_;
   CGAL::Random rng_;
-  double target_ = 200;
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iteration_cap_ = 100;          // of the current attempt
   unsigned iterations_ = 0;

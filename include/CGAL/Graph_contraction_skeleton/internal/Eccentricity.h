@@ -148,7 +148,6 @@ public:
     if(empty()) return false;
     const Point q(p[0], p[1], p[2]);
     const K::Ray_3 ray(q, K::Vector_3(dir[0], dir[1], dir[2]));
-    std::vector<std::pair<K::Point_3, double> > hits;
     std::list<typename Tree::template Intersection_and_primitive_id<K::Ray_3>::Type> all;
     tree_->all_intersections(ray, std::back_inserter(all));
     double best = std::numeric_limits<double>::infinity();
@@ -319,14 +318,6 @@ public:
     }
     cache_[a].changed = true;
     cache_[b].changed = true;
-  }
-
-  /// The eccentricity term of cluster j as it is now.
-  double term(const Lloyd_clustering& c, Index j) const
-  {
-    double x[3];
-    c.centroid(j, x);
-    return ecc(c.weight(j), current_depth(j, x));
   }
 
 private:
