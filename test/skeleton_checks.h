@@ -5,10 +5,12 @@
 #define GCS_TEST_SKELETON_CHECKS_H
 
 #include <CGAL/Side_of_triangle_mesh.h>
+#include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
 
 #include <boost/graph/adjacency_list.hpp>
 #include <boost/graph/connected_components.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -17,6 +19,18 @@
 #include <vector>
 
 namespace gcs_test {
+
+/// One of CGAL's sample meshes (the folder CMake unpacked), or a failed
+/// requirement naming the fix.
+template <class M>
+M read_cgal_mesh(const std::string& name)
+{
+  const std::string path = std::string(GCS_CGAL_MESHES) + "/" + name;
+  M mesh;
+  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh),
+                        "cannot read " << path << " (install libcgal-demo and re-run cmake)");
+  return mesh;
+}
 
 /// Connected components of a skeleton graph.
 template <class Skeleton>

@@ -30,15 +30,7 @@ using Mesh = CGAL::Surface_mesh<EPICK::Point_3>;
 
 namespace {
 
-template <class M>
-M read_cgal_mesh(const std::string& name)
-{
-  const std::string path = std::string(GCS_CGAL_MESHES) + "/" + name;
-  M mesh;
-  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh),
-                        "cannot read " << path << " (install libcgal-demo and re-run cmake)");
-  return mesh;
-}
+using gcs_test::read_cgal_mesh;
 
 // Runs the free function with a std::map as vertex-to-node map and checks
 // the mapping guarantees; returns the report.

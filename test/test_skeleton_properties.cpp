@@ -44,14 +44,7 @@ Result skeletonize(Mesh& mesh, unsigned seed = 0)
   return r;
 }
 
-Mesh read_cgal_mesh(const std::string& name)
-{
-  const std::string path = std::string(GCS_CGAL_MESHES) + "/" + name;
-  Mesh mesh;
-  BOOST_REQUIRE_MESSAGE(CGAL::IO::read_polygon_mesh(path, mesh),
-                        "cannot read " << path << " (install libcgal-demo and re-run cmake)");
-  return mesh;
-}
+Mesh read_cgal_mesh(const std::string& name) { return gcs_test::read_cgal_mesh<Mesh>(name); }
 
 // Every guarantee on a closed connected mesh of genus g.
 void check_closed_shape(const std::string& name, Mesh& mesh, long genus)
