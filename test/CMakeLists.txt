@@ -26,7 +26,7 @@ endfunction()
 
 gcs_add_test_binary(test_skeleton_properties generated_shapes cgal_meshes reproducibility)
 gcs_add_test_binary(test_api_and_inputs mesh_types_and_kernels mcf_compatibility parameters_and_steps
-                    unusual_input tool_inputs)
+                    unusual_input tool_inputs evaluation)
 set_tests_properties(test_api_and_inputs.tool_inputs PROPERTIES FIXTURES_SETUP tool_inputs)
 
 # The tool, once per input format, and its refusals.
@@ -42,3 +42,13 @@ add_test(NAME skeletonize.errors
                  -DEXPECT=errors -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/tool-errors
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_run.cmake)
 set_tests_properties(skeletonize.errors PROPERTIES FIXTURES_REQUIRED tool_inputs)
+# The tool with --method mcf --evaluate on elephant, and with --ground-truth on a box, both methods.
+add_test(NAME skeletonize.mcf
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:skeletonize> -DINPUT=${GCS_TOOL_INPUTS}/elephant.off
+                 -DEXPECT=ok -DGENUS=3 -DMETHOD=mcf -DEVALUATE=ON -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/tool-mcf
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_run.cmake)
+set_tests_properties(skeletonize.mcf PROPERTIES FIXTURES_REQUIRED tool_inputs)
+add_test(NAME skeletonize.ground_truth
+         COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:skeletonize> -DEXPECT=ground_truth
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/tool-ground-truth
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_tool_run.cmake)

@@ -1,6 +1,7 @@
 // The public interface: mesh types, kernels, drop-in compatibility with
-// CGAL's MCF skeleton, named parameters, the step-by-step class, and the
-// defined behaviour on every kind of bad or unusual input.
+// CGAL's MCF skeleton, named parameters, the step-by-step class, the
+// defined behaviour on every kind of bad or unusual input, and the
+// evaluation module (measures with known answers on hand-made skeletons).
 #define BOOST_TEST_MODULE api_and_inputs
 #include <boost/test/unit_test.hpp>
 
@@ -8,6 +9,7 @@
 #include "skeleton_checks.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Graph_contraction_skeleton/evaluation.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
@@ -18,8 +20,12 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace gcs = CGAL::Graph_contraction_skeleton;
@@ -357,6 +363,505 @@ BOOST_AUTO_TEST_CASE(write_tool_inputs)
   std::ofstream bad(std::string(GCS_TOOL_INPUTS) + "/bowtie.off");
   bad << "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
          "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n";
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The evaluation module, on hand-made skeletons of generated shapes whose
+// measures are known in closed form (an axis, the same axis off centre,
+// truncated, with a spurious branch, a node moved outside; a ring and a
+// broken ring), then on CGAL's MCF skeleton and ours.
+namespace {
+
+using Point = EPICK::Point_3;
+using Skeleton = CGAL::Graph_contraction_skeletonization<Mesh>::Skeleton;
+using Truth = std::vector<gcs::Ground_truth_polyline<Point> >;
+
+Truth to_truth(const std::vector<gcs_test::Polyline_truth>& polylines)
+{
+  Truth t;
+  for(const auto& pl : polylines) t.push_back({pl.points, pl.radius});
+  return t;
+}
+
+// A skeleton with nodes at `points` and edges `edges`; every mesh vertex
+// goes to the node of the nearest of `sites` (default: `points`).
+Skeleton hand_made(const Mesh& m, const std::vector<Point>& points, const std::vector<std::pair<int, int> >& edges,
+                   std::vector<Point> sites = {})
+{
+  if(sites.empty()) sites = points;
+  Skeleton s;
+  for(const Point& p : points) s[boost::add_vertex(s)].point = p;
+  for(const auto& e : edges) boost::add_edge(std::size_t(e.first), std::size_t(e.second), s);
+  for(auto v : m.vertices())
+  {
+    std::size_t best = 0;
+    for(std::size_t i = 1; i < sites.size(); ++i)
+      if(CGAL::squared_distance(m.point(v), sites[i]) < CGAL::squared_distance(m.point(v), sites[best])) best = i;
+    s[best].vertices.push_back(v);
+  }
+  return s;
+}
+
+// `k` + 1 points evenly spaced from a to b, and the chain joining them.
+std::vector<Point> chain_points(const Point& a, const Point& b, int k)
+{
+  std::vector<Point> p;
+  for(int i = 0; i <= k; ++i) p.push_back(a + (b - a) * (double(i) / k));
+  return p;
+}
+std::vector<std::pair<int, int> > chain_edges(int k, int first = 0)
+{
+  std::vector<std::pair<int, int> > e;
+  for(int i = 0; i < k; ++i) e.emplace_back(first + i, first + i + 1);
+  return e;
+}
+
+std::vector<Point> translated(std::vector<Point> p, const EPICK::Vector_3& t)
+{
+  for(Point& q : p) q = q + t;
+  return p;
+}
+
+// The median truth radius: the tube radius away from the ends.
+double median_radius(const Truth& t)
+{
+  std::vector<double> r = t.front().radius;
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  return r[r.size() / 2];
+}
+
+// The capsule of gcs_test (axis from z = -2 to 2, radius 0.5, 32 vertices per
+// ring) and the 17 nodes every 0.25 along its axis.
+struct Capsule_case
+{
+  gcs_test::Shape shape = gcs_test::capsule(4, 0.5, 32);
+  Truth truth = to_truth(shape.skeleton);
+  std::vector<Point> axis = chain_points(Point(0, 0, -2), Point(0, 0, 2), 16);
+  double r = 0.5;
+};
+
+} // namespace
+
+BOOST_AUTO_TEST_SUITE(evaluation)
+
+// Nodes on the axis: the known answers of a perfect skeleton.
+BOOST_AUTO_TEST_CASE(axis_of_a_capsule)
+{
+  Capsule_case c;
+  const Skeleton s = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
+  BOOST_TEST(e.nodes == 17u);
+  BOOST_TEST(e.edges == 16u);
+  BOOST_TEST(e.leaves == 2u);
+  BOOST_TEST(e.skeleton_components == 1u);
+  BOOST_TEST(e.cycle_rank == 0);
+  BOOST_TEST(e.mesh_components == 1u);
+  BOOST_TEST(e.closed_mesh_components == 1u);
+  BOOST_TEST(e.mesh_genus == 0);
+  BOOST_TEST(e.topology_matches);
+  BOOST_TEST(e.fraction_nodes_inside == 1.);
+  BOOST_TEST(e.fraction_vertices_mapped == 1.);
+  // The mesh is convex (its quads are planar trapezoids): every vertex sees its node.
+  BOOST_TEST(e.reliability_own_node == 1.);
+  BOOST_TEST(e.reliability_any_node == 1.);
+  // A ring node at distance r cos(pi/32) from the flat faces, its vertices at radius r:
+  // c = 1 - cos(pi/32); the end nodes' hemisphere vertices are closer to the axis, c = 0.
+  BOOST_TEST(std::abs(e.centredness_max - (1 - std::cos(M_PI / 32))) < 1e-9);
+  BOOST_TEST(e.centredness_mean <= e.centredness_p95);
+  BOOST_TEST(e.centredness_p95 <= e.centredness_max);
+
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, c.truth);
+  BOOST_TEST(g.nodes == 17u);
+  BOOST_TEST(g.node_error_max < 1e-12);
+  BOOST_TEST(g.recall == 1.);
+  BOOST_TEST(g.precision == 1.);
+  BOOST_TEST(g.skeleton_leaves == 2u);
+  BOOST_TEST(g.truth_leaves == 2u);
+}
+
+// The same skeleton moved off the axis by delta = r / 2 (clusters unchanged).
+BOOST_AUTO_TEST_CASE(axis_off_centre)
+{
+  Capsule_case c;
+  const double delta = c.r / 2;
+  const Skeleton s =
+    hand_made(c.shape.mesh, translated(c.axis, EPICK::Vector_3(delta, 0, 0)), chain_edges(16), c.axis);
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, c.truth);
+  // Every node at delta from the axis, where the radius is ~r: error delta / r = 0.5.
+  BOOST_TEST(std::abs(g.node_error_mean - delta / median_radius(c.truth)) < 0.005);
+  BOOST_TEST(std::abs(g.node_error_max - 0.5) < 0.01);
+  BOOST_TEST(g.recall == 1.);  // still within one radius
+  BOOST_TEST(g.precision == 1.);
+
+  // A ring node at x = (delta, 0): d = (r - delta) cos(pi/32) to the nearest flat face, rho_i
+  // the distances to the 32 ring vertices; c = 1 - d / mean(rho), about delta / r.
+  double mean_rho = 0;
+  for(int i = 0; i < 32; ++i)
+  {
+    const double u = 2 * M_PI * i / 32;
+    mean_rho += std::hypot(c.r * std::cos(u) - delta, c.r * std::sin(u)) / 32;
+  }
+  const double ring = 1 - (c.r - delta) * std::cos(M_PI / 32) / mean_rho;
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
+  BOOST_TEST_MESSAGE("off-centre ring node: expected " << ring << ", max " << e.centredness_max << ", mean "
+                                                       << e.centredness_mean);
+  BOOST_TEST(std::abs(e.centredness_max - ring) < 1e-6);
+  BOOST_TEST(std::abs(e.centredness_mean - 0.5) < 0.1);  // the two end nodes are a little lower
+  BOOST_TEST(e.fraction_nodes_inside == 1.);
+  BOOST_TEST(e.topology_matches);
+}
+
+// The last third of the axis missing: the truth is covered up to one radius past the end.
+BOOST_AUTO_TEST_CASE(truncated_axis)
+{
+  Capsule_case c;
+  const Point end(0, 0, 2. / 3);
+  const Skeleton s = hand_made(c.shape.mesh, chain_points(Point(0, 0, -2), end, 10), chain_edges(10));
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, c.truth);
+  const double expected = (2 + 2. / 3 + median_radius(c.truth)) / 4;
+  BOOST_TEST_MESSAGE("recall " << g.recall << ", expected " << expected);
+  BOOST_TEST(std::abs(g.recall - expected) < 0.015);  // sampling: pieces of ~r/8 over a length of 8r
+  BOOST_TEST(g.precision == 1.);
+  // The full axis' far end is 4/3 away from the truncated one, which lies on the full one.
+  const Skeleton full = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  BOOST_TEST(std::abs(gcs::skeleton_hausdorff_distance(s, full) - 4. / 3) < 1e-12);
+  BOOST_TEST(std::abs(gcs::skeleton_hausdorff_distance(full, s) - 4. / 3) < 1e-12);
+}
+
+// A spurious branch of length 1.5 out of the middle node, through the surface.
+BOOST_AUTO_TEST_CASE(spurious_branch)
+{
+  Capsule_case c;
+  std::vector<Point> points = c.axis;
+  points.push_back(Point(1.5, 0, 0));
+  auto edges = chain_edges(16);
+  edges.emplace_back(8, 17);  // node 8 is at the origin
+  const Skeleton s = hand_made(c.shape.mesh, points, edges, c.axis);  // the branch's tip has no vertex
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, c.truth);
+  // Covered: the axis (4) and the branch's first radius; total 4 + 1.5.
+  const double expected = (4 + median_radius(c.truth)) / 5.5;
+  BOOST_TEST_MESSAGE("precision " << g.precision << ", expected " << expected);
+  BOOST_TEST(std::abs(g.precision - expected) < 0.012);  // one sample piece over the total
+  BOOST_TEST(g.recall == 1.);
+  BOOST_TEST(g.skeleton_leaves == 3u);
+  BOOST_TEST(g.truth_leaves == 2u);
+  BOOST_TEST(std::abs(g.node_error_max - 1.5 / median_radius(c.truth)) < 0.01);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
+  BOOST_TEST(e.fraction_nodes_inside == 17. / 18);
+  BOOST_TEST(e.topology_matches);  // the tip is in the component the capsule maps to
+  BOOST_TEST(e.leaves == 3u);
+}
+
+// One node moved outside, its cluster kept: its vertices cannot see it, but they
+// see its neighbours.
+BOOST_AUTO_TEST_CASE(node_outside)
+{
+  Capsule_case c;
+  std::vector<Point> points = c.axis;
+  points[8] = Point(1, 0, 0);
+  const Skeleton s = hand_made(c.shape.mesh, points, chain_edges(16), c.axis);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
+  const double nv = double(num_vertices(c.shape.mesh));
+  BOOST_TEST(e.fraction_nodes_inside == 16. / 17);
+  BOOST_TEST(e.reliability_own_node == 1 - double(s[8].vertices.size()) / nv);
+  BOOST_TEST(e.reliability_any_node == 1.);
+  BOOST_TEST(e.fraction_vertices_mapped == 1.);
+  // A vertex left out of every cluster is not mapped and not visible.
+  Skeleton missing = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  missing[3].vertices.pop_back();
+  const gcs::Skeleton_evaluation m = gcs::evaluate_skeleton(c.shape.mesh, missing);
+  BOOST_TEST(m.fraction_vertices_mapped == 1 - 1 / nv);
+  BOOST_TEST(m.reliability_own_node == 1 - 1 / nv);
+  BOOST_TEST(m.reliability_any_node == 1 - 1 / nv);
+  BOOST_TEST(!m.topology_matches);
+}
+
+// A sphere and its point skeleton: an isolated node.
+BOOST_AUTO_TEST_CASE(point_skeleton_of_a_sphere)
+{
+  const gcs_test::Shape sphere = gcs_test::sphere(1, 3);
+  const Skeleton s = hand_made(sphere.mesh, {Point(0, 0, 0)}, {});
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(sphere.mesh, s);
+  BOOST_TEST(e.topology_matches);
+  BOOST_TEST(e.leaves == 0u);
+  BOOST_TEST(e.reliability_own_node == 1.);
+  // No direction: rho = |p_i| = 1, d = the inscribed radius of the polyhedron.
+  BOOST_TEST(std::abs(e.centredness_max - (1 - sphere.skeleton[0].radius[0])) < 1e-9);
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, to_truth(sphere.skeleton));
+  BOOST_TEST(g.node_error_max == 0.);
+  BOOST_TEST(g.recall == 1.);
+  BOOST_TEST(g.precision == 1.);
+  BOOST_TEST(g.truth_leaves == 0u);
+  BOOST_TEST(g.skeleton_leaves == 0u);
+}
+
+// A torus: its ring has the mesh's genus; a broken ring does not.
+BOOST_AUTO_TEST_CASE(ring_and_broken_ring_of_a_torus)
+{
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);  // 64 truth samples on the circle
+  const Truth truth = to_truth(torus.skeleton);
+  std::vector<Point> ring;
+  for(std::size_t i = 0; i + 1 < truth[0].points.size(); i += 2) ring.push_back(truth[0].points[i]);
+  auto edges = chain_edges(31);
+  edges.emplace_back(31, 0);
+  const Skeleton s = hand_made(torus.mesh, ring, edges);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(torus.mesh, s);
+  BOOST_TEST(e.mesh_genus == 1);
+  BOOST_TEST(e.cycle_rank == 1);
+  BOOST_TEST(e.leaves == 0u);
+  BOOST_TEST(e.topology_matches);
+  BOOST_TEST(e.fraction_nodes_inside == 1.);
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(s, truth);
+  BOOST_TEST(g.node_error_max == 0.);  // the nodes are truth samples
+  BOOST_TEST(g.recall == 1.);
+  BOOST_TEST(g.precision == 1.);
+  BOOST_TEST(g.truth_leaves == 0u);  // a closed loop
+
+  edges.pop_back();
+  const gcs::Skeleton_evaluation broken = gcs::evaluate_skeleton(torus.mesh, hand_made(torus.mesh, ring, edges));
+  BOOST_TEST(broken.cycle_rank == 0);
+  BOOST_TEST(broken.leaves == 2u);
+  BOOST_TEST(!broken.topology_matches);
+  edges.erase(edges.begin() + 10);  // two pieces: the torus maps to two skeleton components
+  const gcs::Skeleton_evaluation split = gcs::evaluate_skeleton(torus.mesh, hand_made(torus.mesh, ring, edges));
+  BOOST_TEST(split.skeleton_components == 2u);
+  BOOST_TEST(!split.topology_matches);
+}
+
+// Borders: the genus counts capped holes; the inside-dependent measures are NaN.
+BOOST_AUTO_TEST_CASE(mesh_with_a_hole)
+{
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);
+  Mesh m = torus.mesh;
+  std::vector<Mesh::Face_index> doomed(m.faces().begin(), m.faces().begin() + 5);
+  for(auto f : doomed) CGAL::Euler::remove_face(halfedge(f, m), m);
+  m.collect_garbage();
+  std::vector<Point> ring;
+  for(std::size_t i = 0; i + 1 < torus.skeleton[0].points.size(); i += 2) ring.push_back(torus.skeleton[0].points[i]);
+  auto edges = chain_edges(31);
+  edges.emplace_back(31, 0);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(m, hand_made(m, ring, edges));
+  BOOST_TEST(e.mesh_components == 1u);
+  BOOST_TEST(e.closed_mesh_components == 0u);
+  BOOST_TEST(e.mesh_genus == 1);
+  BOOST_TEST(e.topology_matches);
+  BOOST_TEST(std::isnan(e.fraction_nodes_inside));
+  BOOST_TEST(std::isnan(e.reliability_own_node));
+  BOOST_TEST(std::isnan(e.reliability_any_node));
+  BOOST_TEST(e.centredness_max < 0.05);  // still measured: the ring nodes are on the tube's axis
+}
+
+// Two components, each with its own skeleton component; joined skeletons fail.
+BOOST_AUTO_TEST_CASE(two_components)
+{
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);
+  Mesh m = torus.mesh;
+  Mesh other = gcs_test::capsule(4, 0.5, 32).mesh;
+  for(auto v : other.vertices()) other.point(v) = other.point(v) + EPICK::Vector_3(0, 0, 5);
+  CGAL::copy_face_graph(other, m);
+  std::vector<Point> points;
+  for(std::size_t i = 0; i + 1 < torus.skeleton[0].points.size(); i += 2) points.push_back(torus.skeleton[0].points[i]);
+  auto edges = chain_edges(31);
+  edges.emplace_back(31, 0);
+  for(const Point& p : chain_points(Point(0, 0, 3), Point(0, 0, 7), 16)) points.push_back(p);
+  for(const auto& e : chain_edges(16, 32)) edges.push_back(e);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(m, hand_made(m, points, edges));
+  BOOST_TEST(e.mesh_components == 2u);
+  BOOST_TEST(e.closed_mesh_components == 2u);
+  BOOST_TEST(e.mesh_genus == 1);
+  BOOST_TEST(e.skeleton_components == 2u);
+  BOOST_TEST(e.topology_matches);
+  edges.emplace_back(0, 32);
+  const gcs::Skeleton_evaluation joined = gcs::evaluate_skeleton(m, hand_made(m, points, edges));
+  BOOST_TEST(joined.skeleton_components == 1u);
+  BOOST_TEST(!joined.topology_matches);
+}
+
+BOOST_AUTO_TEST_CASE(hausdorff_distance)
+{
+  Capsule_case c;
+  const Skeleton axis = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  BOOST_TEST(gcs::skeleton_hausdorff_distance(axis, axis) == 0.);
+  const Skeleton moved = hand_made(c.shape.mesh, translated(c.axis, EPICK::Vector_3(0.3, 0, 0)), chain_edges(16));
+  BOOST_TEST(std::abs(gcs::skeleton_hausdorff_distance(axis, moved) - 0.3) < 1e-12);
+  // A ring lifted by 0.2 along its normal: every point is 0.2 from the other ring.
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);
+  std::vector<Point> ring;
+  for(std::size_t i = 0; i + 1 < torus.skeleton[0].points.size(); ++i) ring.push_back(torus.skeleton[0].points[i]);
+  auto edges = chain_edges(63);
+  edges.emplace_back(63, 0);
+  const Skeleton a = hand_made(torus.mesh, ring, edges);
+  const Skeleton b = hand_made(torus.mesh, translated(ring, EPICK::Vector_3(0, 0, 0.2)), edges);
+  BOOST_TEST(std::abs(gcs::skeleton_hausdorff_distance(a, b) - 0.2) < 1e-12);
+  const Skeleton empty;
+  BOOST_TEST(gcs::skeleton_hausdorff_distance(empty, empty) == 0.);
+  BOOST_TEST(gcs::skeleton_hausdorff_distance(empty, a) == std::numeric_limits<double>::infinity());
+}
+
+BOOST_AUTO_TEST_CASE(ground_truth_files)
+{
+  // A Y junction (three polylines sharing their first sample), a closed loop, a point.
+  std::istringstream in("# a Y, a loop, a point\r\n"
+                        "\n"
+                        "2 0 0 0 1  1 0 0 0.5\n"
+                        "   # indented comment\n"
+                        "2 0 0 0 1  0 1 0 0.5\r\n"
+                        "3 0 0 0 1  0 0 1 0.75  0 0 2 0.5\n"
+                        "4 5 0 0 1  6 0 0 1  5 1 0 1  5 0 0 1\n"
+                        "1 -3 0 0 2.5e-1\n");
+  const Truth t = gcs::read_ground_truth<Point>(in);
+  BOOST_TEST_REQUIRE(t.size() == 5u);
+  BOOST_TEST(t[2].points.size() == 3u);
+  BOOST_TEST(t[2].points[1] == Point(0, 0, 1));
+  BOOST_TEST(t[2].radius[1] == 0.75);
+  BOOST_TEST(t[4].radius[0] == 0.25);
+  const gcs::Ground_truth_evaluation g = gcs::evaluate_against_ground_truth(Skeleton(), t);
+  BOOST_TEST(g.truth_leaves == 3u);  // the Y's three tips; the loop and the point have none
+  BOOST_TEST(g.nodes == 0u);
+  BOOST_TEST(g.recall == 0.);
+  BOOST_TEST(g.precision == 0.);
+
+  // Round trip, exact to the last bit.
+  Truth capsule = to_truth(gcs_test::capsule(4, 0.5, 32).skeleton);
+  capsule.insert(capsule.end(), t.begin(), t.end());
+  capsule.back().points[0] = Point(0.1, 1. / 3, -1e-300);
+  std::stringstream io;
+  gcs::write_ground_truth(io, capsule);
+  const Truth back = gcs::read_ground_truth<Point>(io);
+  BOOST_TEST_REQUIRE(back.size() == capsule.size());
+  for(std::size_t i = 0; i < back.size(); ++i)
+  {
+    BOOST_TEST(back[i].points == capsule[i].points);
+    BOOST_TEST(back[i].radius == capsule[i].radius);
+  }
+
+  // Malformed lines: the error names the line.
+  for(const std::string bad : {"2 0 0 0 1 1 0 0", "0", "x 0 0 0 1", "1 0 0 0 -1", "1 0 0 0 0", "1 0 0 a 1",
+                               "1 0 0 0 1 5", "1.5 0 0 0 1", "1 0 0 0 nan", "1 0 0 0 1e999", "-1 0 0 0 1"})
+  {
+    std::istringstream file("# header\n\n" + bad + "\n1 0 0 0 1\n");
+    try
+    {
+      gcs::read_ground_truth<Point>(file);
+      BOOST_ERROR("accepted '" << bad << "'");
+    }
+    catch(const std::runtime_error& e)
+    {
+      BOOST_TEST_MESSAGE(e.what());
+      BOOST_TEST(std::string(e.what()).find("line 3") != std::string::npos, "'" << bad << "': " << e.what());
+    }
+  }
+  std::istringstream empty("# nothing\n\n");
+  BOOST_TEST(gcs::read_ground_truth<Point>(empty).empty());
+}
+
+BOOST_AUTO_TEST_CASE(preconditions_throw)
+{
+  Mesh quads = quad_torus();
+  Skeleton s;
+  BOOST_CHECK_THROW(gcs::evaluate_skeleton(quads, s), std::invalid_argument);
+
+  Capsule_case c;
+  Skeleton foreign = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  foreign[0].vertices.push_back(Mesh::Vertex_index(10 * num_vertices(c.shape.mesh)));
+  BOOST_CHECK_THROW(gcs::evaluate_skeleton(c.shape.mesh, foreign), std::invalid_argument);
+
+  const Skeleton axis = hand_made(c.shape.mesh, c.axis, chain_edges(16));
+  Truth t = c.truth;
+  t[0].radius[3] = 0;
+  BOOST_CHECK_THROW(gcs::evaluate_against_ground_truth(axis, t), std::invalid_argument);
+  std::ostringstream out;
+  BOOST_CHECK_THROW(gcs::write_ground_truth(out, t), std::invalid_argument);
+  t = c.truth;
+  t[0].radius.pop_back();
+  BOOST_CHECK_THROW(gcs::evaluate_against_ground_truth(axis, t), std::invalid_argument);
+  BOOST_CHECK_THROW(gcs::evaluate_against_ground_truth(axis, Truth()), std::invalid_argument);
+  BOOST_CHECK_THROW(gcs::evaluate_against_ground_truth(axis, Truth(1)), std::invalid_argument);
+}
+
+// Nearest-rank percentiles; empty sets give 0.
+BOOST_AUTO_TEST_CASE(statistics)
+{
+  std::vector<double> v;
+  for(int i = 20; i >= 1; --i) v.push_back(i);
+  double mean, p95, max;
+  gcs::internal::evaluation::statistics(v, mean, p95, max);
+  BOOST_TEST(mean == 10.5);
+  BOOST_TEST(p95 == 19.);  // rank ceil(0.95 * 20) = 19
+  BOOST_TEST(max == 20.);
+  gcs::internal::evaluation::statistics({}, mean, p95, max);
+  BOOST_TEST((mean == 0. && p95 == 0. && max == 0.));
+}
+
+// Named parameters: a vertex point map moves the mesh, and the measures follow.
+BOOST_AUTO_TEST_CASE(vertex_point_map_and_geom_traits)
+{
+  Capsule_case c;
+  Mesh& m = c.shape.mesh;
+  const EPICK::Vector_3 t(10, -3, 7);
+  auto shifted = m.add_property_map<Mesh::Vertex_index, Point>("v:shifted").first;
+  for(auto v : m.vertices()) shifted[v] = m.point(v) + t;
+  const Skeleton plain = hand_made(m, translated(c.axis, EPICK::Vector_3(0.1, 0, 0)), chain_edges(16), c.axis);
+  Skeleton moved = plain;
+  for(auto n : CGAL::make_range(vertices(moved))) moved[n].point = moved[n].point + t;
+  const auto a = gcs::evaluate_skeleton(m, plain);
+  const auto b = gcs::evaluate_skeleton(m, moved, CGAL::parameters::vertex_point_map(shifted).geom_traits(EPICK()));
+  BOOST_TEST(a.topology_matches == b.topology_matches);
+  BOOST_TEST(a.fraction_nodes_inside == b.fraction_nodes_inside);
+  BOOST_TEST(a.reliability_own_node == b.reliability_own_node);
+  BOOST_TEST(std::abs(a.centredness_mean - b.centredness_mean) < 1e-9);
+  BOOST_TEST(std::abs(a.centredness_max - b.centredness_max) < 1e-9);
+  BOOST_TEST(a.centredness_max > 0.1);  // off centre, so the comparison means something
+}
+
+// The module takes MCF's Skeleton type and ours, on Surface_mesh and Polyhedron_3.
+BOOST_AUTO_TEST_CASE(mcf_and_our_skeletons)
+{
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);
+  const Truth truth = to_truth(torus.skeleton);
+  CGAL::Mean_curvature_flow_skeletonization<Mesh>::Skeleton mcf;
+  CGAL::extract_mean_curvature_flow_skeleton(torus.mesh, mcf);
+  const gcs::Skeleton_evaluation em = gcs::evaluate_skeleton(torus.mesh, mcf);
+  BOOST_TEST(em.nodes == boost::num_vertices(mcf));
+  BOOST_TEST(em.edges == boost::num_edges(mcf));
+  BOOST_TEST(em.cycle_rank == gcs_test::cycle_rank(mcf));
+  BOOST_TEST(em.fraction_vertices_mapped == 1.);  // MCF maps every vertex once
+  BOOST_TEST(em.mesh_genus == 1);
+  BOOST_TEST(em.fraction_nodes_inside == gcs_test::fraction_inside(torus.mesh, mcf));
+  const gcs::Ground_truth_evaluation gm = gcs::evaluate_against_ground_truth(mcf, truth);
+  BOOST_TEST(gm.nodes == boost::num_vertices(mcf));
+  BOOST_TEST_MESSAGE("MCF on the torus: topology " << em.topology_matches << ", inside " << em.fraction_nodes_inside
+                     << ", reliability " << em.reliability_own_node << "/" << em.reliability_any_node
+                     << ", centredness " << em.centredness_mean << ", node error " << gm.node_error_mean
+                     << ", recall " << gm.recall << ", precision " << gm.precision);
+
+  Skeleton ours;
+  const auto report = CGAL::extract_graph_contraction_skeleton(torus.mesh, ours);
+  const gcs::Skeleton_evaluation eo = gcs::evaluate_skeleton(torus.mesh, ours);
+  BOOST_TEST(report.topology_verified);
+  BOOST_TEST(eo.topology_matches);  // what the certificate claims, checked independently
+  BOOST_TEST(eo.fraction_nodes_inside == 1.);
+  BOOST_TEST(eo.fraction_vertices_mapped == 1.);
+  const double h = gcs::skeleton_hausdorff_distance(mcf, ours);
+  BOOST_TEST(h == gcs::skeleton_hausdorff_distance(ours, mcf));
+  BOOST_TEST((h >= 0 && h < std::numeric_limits<double>::infinity()));
+
+  // Polyhedron_3 with another kernel, and isolated vertices (components of their own).
+  using Poly = CGAL::Polyhedron_3<SC>;
+  Poly p;
+  CGAL::copy_face_graph(torus.mesh, p);
+  const auto iso = CGAL::add_vertex(p);
+  put(CGAL::vertex_point, p, iso, SC::Point_3(9, 0, 0));
+  CGAL::Graph_contraction_skeletonization<Poly>::Skeleton sp;
+  CGAL::extract_graph_contraction_skeleton(p, sp);
+  const gcs::Skeleton_evaluation ep = gcs::evaluate_skeleton(p, sp);
+  BOOST_TEST(ep.mesh_components == 2u);
+  BOOST_TEST(ep.closed_mesh_components == 1u);
+  BOOST_TEST(ep.mesh_genus == 1);
+  BOOST_TEST(ep.topology_matches);
+  BOOST_TEST(ep.fraction_vertices_mapped == 1.);
+  BOOST_TEST(std::isnan(ep.fraction_nodes_inside));  // not every component is closed
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -1,20 +1,39 @@
 // skeletonize: the package's command-line tool.
 //
-//   skeletonize INPUT [-o PREFIX] [--seed N] [--json] [--quiet] [parameters]
+//   skeletonize INPUT [-o PREFIX] [--method gcs|mcf] [--json] [--evaluate]
+//               [--ground-truth FILE] [--quiet] [--seed N] [gcs parameters]
 //
 // Reads a mesh (OFF, OBJ, PLY, STL), extracts its curve skeleton by coupled
-// graph contraction and surface clustering and writes PREFIX.skeleton.obj,
-// PREFIX.map.txt and PREFIX.polylines.txt. Exit codes: 0 success, 2 usage or
-// input error, 3 skeleton written but its topology could not be certified.
+// graph contraction and surface clustering (--method gcs, the default) or by
+// CGAL's mean curvature flow (--method mcf), and writes PREFIX.skeleton.obj,
+// PREFIX.map.txt and PREFIX.polylines.txt. --evaluate and --ground-truth add
+// the metrics of Graph_contraction_skeleton/evaluation.h to the JSON summary.
+// Exit codes: 0 success, 2 usage or input error, 3 skeleton written but its
+// topology could not be certified (gcs) or differs from the genus (mcf).
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/manifoldness.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/shape_predicates.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/split_graph_into_polylines.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
+#include <CGAL/extract_mean_curvature_flow_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/evaluation.h>
+
+#include <boost/graph/connected_components.hpp>
+#include <boost/property_map/property_map.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -28,43 +47,63 @@ namespace {
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Point = Kernel::Point_3;
 using Mesh = CGAL::Surface_mesh<Point>;
-using Skeletonization = CGAL::Graph_contraction_skeletonization<Mesh>;
-using Skeleton = Skeletonization::Skeleton;
+using Mcf_skeletonization = CGAL::Mean_curvature_flow_skeletonization<Mesh>;
+// Both methods fill MCF's skeleton type (extract_graph_contraction_skeleton() takes it too).
+using Skeleton = Mcf_skeletonization::Skeleton;
+using Truth = std::vector<CGAL::Graph_contraction_skeleton::Ground_truth_polyline<Point> >;
 using Clock = std::chrono::steady_clock;
 namespace gcs = CGAL::Graph_contraction_skeleton;
+namespace PMP = CGAL::Polygon_mesh_processing;
 
 const char* const usage_text =
-  "usage: skeletonize INPUT [-o PREFIX] [--seed N] [--json] [--quiet]\n"
+  "usage: skeletonize INPUT [-o PREFIX] [--method gcs|mcf] [--json] [--evaluate]\n"
+  "                   [--ground-truth FILE] [--quiet] [--seed N]\n"
   "                   [--initial-seeds N] [--reduction-ratio R] [--eccentricity-weight W]\n"
   "                   [--max-iterations N]\n"
   "\n"
-  "Extracts the curve skeleton of the mesh INPUT (.off, .obj, .ply, .stl) by coupled graph\n"
-  "contraction and surface clustering, and writes:\n"
+  "Extracts the curve skeleton of the mesh INPUT (.off, .obj, .ply, .stl) and writes:\n"
   "  PREFIX.skeleton.obj   'v x y z' per node, 'l i j' per edge (1-based)\n"
   "  PREFIX.map.txt        per input vertex, in file order, its 0-based node index\n"
+  "                        (-1: a vertex in no node's list; only mcf can leave one)\n"
   "  PREFIX.polylines.txt  the skeleton as polylines: 'n x1 y1 z1 ... xn yn zn' per line\n"
   "PREFIX defaults to INPUT's base name, in the current folder.\n"
   "\n"
   "  -o PREFIX                 output prefix\n"
-  "  --seed N                  random seed (default 0); same input and seed, same skeleton\n"
+  "  --method gcs|mcf          gcs: coupled graph contraction and surface clustering (default);\n"
+  "                            mcf: CGAL's Mean_curvature_flow_skeletonization, default settings,\n"
+  "                            for a closed, connected, manifold triangle mesh only (else exit 2)\n"
   "  --json                    print a JSON summary on stdout\n"
-  "  --quiet                   no progress on stderr\n"
+  "  --evaluate                add the skeleton's quality metrics (\"evaluation\") to the JSON\n"
+  "  --ground-truth FILE       compare with the reference skeleton in FILE (\"ground_truth\" in\n"
+  "                            the JSON); FILE is read before the skeletonization: text, '#'\n"
+  "                            comments and blank lines ignored, every other line one polyline\n"
+  "                            'n x1 y1 z1 r1 ... xn yn zn rn' (n points, each with the radius\n"
+  "                            of the shape there)\n"
+  "  --quiet                   no progress and summary on stderr\n"
+  "gcs only (refused with --method mcf):\n"
+  "  --seed N                  random seed (default 0); same input and seed, same skeleton\n"
   "  --initial-seeds N         cap N_seeds on an iteration's seed target (default 200)\n"
   "  --reduction-ratio R       seed target = R * current nodes, capped; in (0, 1] (default 0.7)\n"
   "  --eccentricity-weight W   weight of the eccentricity term, >= 0 (default 1)\n"
   "  --max-iterations N        outer iterations at most (default 100)\n"
   "  -h, --help                this text\n"
   "\n"
-  "Exit status: 0 success; 2 usage error, unreadable file or invalid mesh;\n"
-  "3 outputs written but the skeleton's topology could not be certified.\n";
+  "Without --json, --evaluate and --ground-truth print their main figures on stderr.\n"
+  "Exit status: 0 success; 2 usage error, unreadable file, invalid mesh, mesh that --method mcf\n"
+  "cannot take, or unreadable ground truth; 3 outputs written but the skeleton's topology could\n"
+  "not be certified (gcs) or its cycle rank differs from the genus (mcf).\n";
+
+enum class Method { GCS, MCF };
 
 struct Options
 {
-  std::string input, prefix;
+  std::string input, prefix, ground_truth;
+  Method method = Method::GCS;
   unsigned seed = 0;
-  bool json = false, quiet = false;
+  bool json = false, quiet = false, evaluate = false;
   double initial_seeds = 200, reduction_ratio = 0.7, eccentricity_weight = 1;
   unsigned max_iterations = 100;
+  std::vector<std::string> gcs_only_given;  // the gcs-only options on the command line
 };
 
 [[noreturn]] void fail(const std::string& message, bool show_usage = false)
@@ -100,20 +139,34 @@ Options parse(int argc, char** argv)
       if(i + 1 >= argc) fail(a + " needs a value", true);
       return argv[++i];
     };
+    auto gcs_only = [&]() { o.gcs_only_given.push_back(a); };
     if(a == "-h" || a == "--help") { std::cout << usage_text; std::exit(0); }
     else if(a == "-o") o.prefix = value();
-    else if(a == "--seed") o.seed = parse_count(a, value());
+    else if(a == "--method")
+    {
+      const std::string m = value();
+      if(m == "gcs") o.method = Method::GCS;
+      else if(m == "mcf") o.method = Method::MCF;
+      else fail("--method expects gcs or mcf, not '" + m + "'", true);
+    }
     else if(a == "--json") o.json = true;
+    else if(a == "--evaluate") o.evaluate = true;
+    else if(a == "--ground-truth") o.ground_truth = value();
     else if(a == "--quiet") o.quiet = true;
-    else if(a == "--initial-seeds") o.initial_seeds = parse_number(a, value());
-    else if(a == "--reduction-ratio") o.reduction_ratio = parse_number(a, value());
-    else if(a == "--eccentricity-weight") o.eccentricity_weight = parse_number(a, value());
-    else if(a == "--max-iterations") o.max_iterations = parse_count(a, value());
+    else if(a == "--seed") { gcs_only(); o.seed = parse_count(a, value()); }
+    else if(a == "--initial-seeds") { gcs_only(); o.initial_seeds = parse_number(a, value()); }
+    else if(a == "--reduction-ratio") { gcs_only(); o.reduction_ratio = parse_number(a, value()); }
+    else if(a == "--eccentricity-weight") { gcs_only(); o.eccentricity_weight = parse_number(a, value()); }
+    else if(a == "--max-iterations") { gcs_only(); o.max_iterations = parse_count(a, value()); }
     else if(!a.empty() && a[0] == '-') fail("unknown option " + a, true);
     else if(o.input.empty()) o.input = a;
     else fail("more than one input file given ('" + o.input + "', '" + a + "')", true);
   }
   if(o.input.empty()) fail("no input file given", true);
+  if(o.method == Method::MCF && !o.gcs_only_given.empty())
+    fail(o.gcs_only_given.front() + " applies to --method gcs only; CGAL's mean curvature flow (--method mcf) "
+         "runs with its default settings",
+         true);
   if(!(o.initial_seeds >= 1)) fail("--initial-seeds must be at least 1", true);
   if(!(o.reduction_ratio > 0 && o.reduction_ratio <= 1)) fail("--reduction-ratio must be in (0, 1]", true);
   if(!(o.eccentricity_weight >= 0)) fail("--eccentricity-weight must be non-negative", true);
@@ -125,6 +178,28 @@ Options parse(int argc, char** argv)
     o.prefix = dot == std::string::npos || dot == 0 ? base : base.substr(0, dot);
   }
   return o;
+}
+
+const char* const truth_format =
+  "expected: text, '#' comments and blank lines ignored, every other line one polyline "
+  "'n x1 y1 z1 r1 ... xn yn zn rn', n >= 1, radii r > 0";
+
+// Read before the mesh and the skeletonization, so that a bad file fails at once.
+Truth read_truth(const std::string& file)
+{
+  std::ifstream in(file);
+  if(!in) fail("cannot open the ground truth '" + file + "'");
+  Truth truth;
+  try
+  {
+    truth = gcs::read_ground_truth<Point>(in);
+  }
+  catch(const std::exception& e)
+  {
+    fail("cannot read the ground truth '" + file + "': " + e.what() + " (" + truth_format + ")");
+  }
+  if(truth.empty()) fail("the ground truth '" + file + "' holds no polyline (" + truth_format + ")");
+  return truth;
 }
 
 // Builds the mesh with vertex i = the file's point i, so that the map file
@@ -161,6 +236,215 @@ Mesh read_mesh(const std::string& file)
   return mesh;
 }
 
+// What a run of either method gives, in the terms of the JSON summary.
+struct Run
+{
+  Skeleton skeleton;
+  std::vector<long> node_of;  // per mesh vertex, its node, or -1
+  double seconds = 0;         // the skeletonization alone
+  unsigned iterations = 0;
+  bool converged = false, topology_verified = false, nodes_inside = false;
+  bool has_gcs_counts = false;  // repairs and retries exist (gcs only)
+  unsigned repairs = 0, retries = 0;
+  std::vector<gcs::Component_topology> components;
+  std::string message;
+};
+
+// The progress line, printed once a run takes longer than a second.
+struct Progress_printer
+{
+  bool quiet;
+  Clock::time_point start;
+  void operator()(const std::string& what) const
+  {
+    const double t = std::chrono::duration<double>(Clock::now() - start).count();
+    if(!quiet && t > 1.0)
+    {
+      std::ostringstream line;
+      line << "skeletonize: " << what << ", " << std::fixed << std::setprecision(1) << t << " s\n";
+      std::cerr << line.str();
+    }
+  }
+};
+
+Run run_gcs(Mesh& mesh, const Options& opt)
+{
+  Run run;
+  auto node = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:skeleton_node", 0).first;
+  const Progress_printer print{opt.quiet, Clock::now()};
+  auto progress = [&](const gcs::Progress& p) {
+    std::ostringstream what;
+    what << "iteration " << p.iteration << ", " << p.nodes << " nodes, " << p.inessential_triangles
+         << " inessential triangles left";
+    print(what.str());
+    return true;
+  };
+  gcs::Skeletonization_report report;
+  try
+  {
+    namespace np = gcs::parameters;
+    report = CGAL::extract_graph_contraction_skeleton(
+      mesh, run.skeleton, node,
+      np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
+                  np::eccentricity_weight(opt.eccentricity_weight),
+                  np::maximum_number_of_iterations(opt.max_iterations),
+                  np::random_seed(opt.seed).callback(std::function<bool(const gcs::Progress&)>(progress))));
+  }
+  catch(const gcs::Invalid_input& e)
+  {
+    fail("invalid input '" + opt.input + "': " + e.what());
+  }
+  run.seconds = std::chrono::duration<double>(Clock::now() - print.start).count();
+  for(Mesh::Vertex_index v : mesh.vertices()) run.node_of.push_back(long(node[v]));
+  mesh.remove_property_map(node);
+  run.iterations = report.iterations;
+  run.converged = report.converged;
+  run.topology_verified = report.topology_verified;
+  run.nodes_inside = report.nodes_inside;
+  run.has_gcs_counts = true;
+  run.repairs = report.repairs;
+  run.retries = report.retries;
+  run.components = report.components;
+  run.message = report.message;
+  return run;
+}
+
+// CGAL's MCF copies the input into a polyhedron and assumes a closed, connected,
+// manifold triangle mesh with proper faces; it can crash on anything else.
+// Returns what is wrong with `mesh` for it, or an empty string.
+std::string mcf_refusal(const Mesh& mesh)
+{
+  if(num_faces(mesh) == 0) return "it has no faces";
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    const Point& p = mesh.point(v);
+    if(!std::isfinite(p.x()) || !std::isfinite(p.y()) || !std::isfinite(p.z()))
+      return "vertex " + std::to_string(std::size_t(v)) + " has a non-finite coordinate";
+  }
+  if(!CGAL::is_triangle_mesh(mesh))
+    return "it has faces that are not triangles (triangulate it first, e.g. with "
+           "CGAL::Polygon_mesh_processing::triangulate_faces)";
+  std::size_t isolated = 0, non_manifold = 0, border = 0, degenerate = 0;
+  for(Mesh::Vertex_index v : mesh.vertices())
+  {
+    if(mesh.is_isolated(v)) ++isolated;
+    else if(PMP::is_non_manifold_vertex(v, mesh)) ++non_manifold;
+  }
+  for(Mesh::Halfedge_index h : mesh.halfedges())
+    if(mesh.is_border(h)) ++border;
+  for(Mesh::Face_index f : mesh.faces())
+    if(PMP::is_degenerate_triangle_face(f, mesh)) ++degenerate;
+  if(isolated > 0) return std::to_string(isolated) + " of its vertices are in no face";
+  if(non_manifold > 0) return std::to_string(non_manifold) + " of its vertices are non-manifold";
+  if(border > 0)
+    return "it is not closed (" + std::to_string(border) + " border edges; close it first, e.g. with "
+           "CGAL::Polygon_mesh_processing::triangulate_hole)";
+  if(degenerate > 0)
+    return std::to_string(degenerate) + " of its faces are degenerate (zero area; remove them first, e.g. with "
+           "CGAL::Polygon_mesh_processing::remove_degenerate_faces)";
+  auto component = get(CGAL::dynamic_face_property_t<std::size_t>(), mesh);
+  const std::size_t components = PMP::connected_components(mesh, component);
+  if(components != 1)
+    return "it has " + std::to_string(components) + " connected components (MCF takes one; split it first, e.g. "
+           "with CGAL::Polygon_mesh_processing::split_connected_components)";
+  return {};
+}
+
+// The number of connected components of a skeleton graph.
+std::size_t skeleton_components(const Skeleton& skeleton)
+{
+  if(num_vertices(skeleton) == 0) return 0;
+  std::vector<std::size_t> component(num_vertices(skeleton));
+  return std::size_t(boost::connected_components(
+    skeleton, boost::make_iterator_property_map(component.begin(), get(boost::vertex_index, skeleton))));
+}
+
+Run run_mcf(const Mesh& mesh, const Options& opt)
+{
+  const std::string refusal = mcf_refusal(mesh);
+  if(!refusal.empty())
+    fail("--method mcf needs a closed, connected, manifold triangle mesh, and '" + opt.input + "' is not one: " +
+         refusal + ". --method gcs takes it as it is.");
+
+  Run run;
+  const Progress_printer print{opt.quiet, Clock::now()};
+  try
+  {
+    // Mean_curvature_flow_skeletonization::contract_until_convergence(), with
+    // its default settings, step by step for the progress and the iteration count.
+    Mcf_skeletonization mcf(mesh);
+    const double original_area = PMP::area(mesh);
+    double last_area = 0;
+    for(;;)
+    {
+      mcf.contract();
+      ++run.iterations;
+      const double area = PMP::area(mcf.meso_skeleton());
+      std::ostringstream what;
+      what << "MCF iteration " << run.iterations << ", meso-skeleton area " << area;
+      print(what.str());
+      if(std::fabs(last_area - area) / original_area < mcf.area_variation_factor())
+      {
+        run.converged = true;
+        break;
+      }
+      last_area = area;
+      if(run.iterations >= mcf.max_iterations()) break;
+    }
+    mcf.convert_to_skeleton(run.skeleton);
+  }
+  catch(const std::exception& e)
+  {
+    fail("CGAL's mean curvature flow failed on '" + opt.input + "': " + e.what());
+  }
+  run.seconds = std::chrono::duration<double>(Clock::now() - print.start).count();
+
+  // The vertex-to-node map, from the nodes' vertex lists.
+  run.node_of.assign(num_vertices(mesh), -1);
+  std::size_t listed_twice = 0;
+  for(auto n : CGAL::make_range(vertices(run.skeleton)))
+    for(Mesh::Vertex_index v : run.skeleton[n].vertices)
+    {
+      long& slot = run.node_of[std::size_t(v)];
+      if(slot == -1) slot = long(n);
+      else ++listed_twice;
+    }
+  std::size_t unmapped = 0;
+  for(long n : run.node_of) unmapped += n == -1;
+
+  // The topology of the one closed component against the skeleton's cycle rank.
+  gcs::Component_topology c;
+  c.vertices = num_vertices(mesh);
+  c.closed = true;
+  const long euler = long(num_vertices(mesh)) - long(num_edges(mesh)) + long(num_faces(mesh));
+  c.genus = (2 - euler) / 2;
+  c.nodes = num_vertices(run.skeleton);
+  const std::size_t parts = skeleton_components(run.skeleton);
+  c.cycle_rank = long(num_edges(run.skeleton)) - long(c.nodes) + long(parts);
+  c.verified = parts == 1 && c.cycle_rank == c.genus;
+  run.components.push_back(c);
+  run.topology_verified = c.verified;
+
+  const CGAL::Side_of_triangle_mesh<Mesh, Kernel> inside(mesh);
+  std::size_t outside = 0;
+  for(auto n : CGAL::make_range(vertices(run.skeleton)))
+    if(inside(run.skeleton[n].point) != CGAL::ON_BOUNDED_SIDE) ++outside;
+  run.nodes_inside = outside == 0;
+
+  std::ostringstream message;
+  if(!c.verified)
+    message << "the MCF skeleton has " << parts << " component(s) and cycle rank " << c.cycle_rank
+            << " for a surface of genus " << c.genus;
+  if(unmapped > 0)
+    message << (message.tellp() > 0 ? "; " : "") << unmapped
+            << " vertices are in no MCF node's vertex list (mapped to -1)";
+  if(listed_twice > 0)
+    message << (message.tellp() > 0 ? "; " : "") << listed_twice
+            << " vertex entries appear in a second MCF node's list (the first node is kept)";
+  run.message = message.str();
+  return run;
+}
+
 void write_obj(const std::string& path, const Skeleton& skeleton)
 {
   std::ofstream out(path);
@@ -172,11 +456,11 @@ void write_obj(const std::string& path, const Skeleton& skeleton)
     out << "l " << source(e, skeleton) + 1 << " " << target(e, skeleton) + 1 << "\n";
 }
 
-void write_map(const std::string& path, const Mesh& mesh, const Mesh::Property_map<Mesh::Vertex_index, std::size_t>& node)
+void write_map(const std::string& path, const std::vector<long>& node_of)
 {
   std::ofstream out(path);
   if(!out) fail("cannot write '" + path + "'");
-  for(Mesh::Vertex_index v : mesh.vertices()) out << node[v] << "\n";
+  for(long n : node_of) out << n << "\n";
 }
 
 // Visitor of CGAL::split_graph_into_polylines(): one line per polyline.
@@ -220,93 +504,147 @@ std::string json_string(const std::string& s)
   return out + "\"";
 }
 
+// A JSON number; NaN and infinities (metrics that do not apply) are null.
+std::string json_number(double x)
+{
+  if(!std::isfinite(x)) return "null";
+  std::ostringstream out;
+  out << std::setprecision(6) << x;
+  return out.str();
+}
+
+const char* json_bool(bool b) { return b ? "true" : "false"; }
+
+std::string evaluation_json(const gcs::Skeleton_evaluation& e)
+{
+  std::ostringstream j;
+  j << "{\"nodes\": " << e.nodes << ", \"edges\": " << e.edges << ", \"leaves\": " << e.leaves
+    << ", \"skeleton_components\": " << e.skeleton_components << ", \"cycle_rank\": " << e.cycle_rank
+    << ", \"mesh_components\": " << e.mesh_components << ", \"closed_mesh_components\": " << e.closed_mesh_components
+    << ", \"mesh_genus\": " << e.mesh_genus << ", \"topology_matches\": " << json_bool(e.topology_matches)
+    << ", \"fraction_nodes_inside\": " << json_number(e.fraction_nodes_inside)
+    << ", \"fraction_vertices_mapped\": " << json_number(e.fraction_vertices_mapped)
+    << ", \"reliability_own_node\": " << json_number(e.reliability_own_node)
+    << ", \"reliability_any_node\": " << json_number(e.reliability_any_node)
+    << ", \"centredness_mean\": " << json_number(e.centredness_mean)
+    << ", \"centredness_p95\": " << json_number(e.centredness_p95)
+    << ", \"centredness_max\": " << json_number(e.centredness_max) << "}";
+  return j.str();
+}
+
+std::string ground_truth_json(const std::string& file, std::size_t polylines, const gcs::Ground_truth_evaluation& g)
+{
+  std::ostringstream j;
+  j << "{\"file\": " << json_string(file) << ", \"polylines\": " << polylines << ", \"nodes\": " << g.nodes
+    << ", \"node_error_mean\": " << json_number(g.node_error_mean)
+    << ", \"node_error_p95\": " << json_number(g.node_error_p95)
+    << ", \"node_error_max\": " << json_number(g.node_error_max) << ", \"recall\": " << json_number(g.recall)
+    << ", \"precision\": " << json_number(g.precision) << ", \"skeleton_leaves\": " << g.skeleton_leaves
+    << ", \"truth_leaves\": " << g.truth_leaves << "}";
+  return j.str();
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   const Options opt = parse(argc, argv);
+  const Truth truth = opt.ground_truth.empty() ? Truth() : read_truth(opt.ground_truth);
   Mesh mesh = read_mesh(opt.input);
-  auto node = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:skeleton_node", 0).first;
-
-  const Clock::time_point start = Clock::now();
-  auto progress = [&](const gcs::Progress& p) {
-    const double t = std::chrono::duration<double>(Clock::now() - start).count();
-    if(!opt.quiet && t > 1.0)
-    {
-      std::ostringstream line;
-      line << "skeletonize: iteration " << p.iteration << ", " << p.nodes << " nodes, " << p.inessential_triangles
-           << " inessential triangles left, " << std::fixed << std::setprecision(1) << t << " s\n";
-      std::cerr << line.str();
-    }
-    return true;
-  };
-
-  Skeleton skeleton;
-  gcs::Skeletonization_report report;
-  try
-  {
-    namespace np = gcs::parameters;
-    report = CGAL::extract_graph_contraction_skeleton(
-      mesh, skeleton, node,
-      np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
-                  np::eccentricity_weight(opt.eccentricity_weight),
-                  np::maximum_number_of_iterations(opt.max_iterations),
-                  np::random_seed(opt.seed).callback(std::function<bool(const gcs::Progress&)>(progress))));
-  }
-  catch(const gcs::Invalid_input& e)
-  {
-    fail("invalid input '" + opt.input + "': " + e.what());
-  }
-  const double seconds = std::chrono::duration<double>(Clock::now() - start).count();
+  const bool mcf = opt.method == Method::MCF;
+  const Run run = mcf ? run_mcf(mesh, opt) : run_gcs(mesh, opt);
+  const Skeleton& skeleton = run.skeleton;
 
   const std::string obj = opt.prefix + ".skeleton.obj", map = opt.prefix + ".map.txt",
                     polylines = opt.prefix + ".polylines.txt";
   write_obj(obj, skeleton);
-  write_map(map, mesh, node);
+  write_map(map, run.node_of);
   write_polylines(polylines, skeleton);
 
   long genus = 0, cycle_rank = 0;
-  bool all_closed = !report.components.empty();
-  for(const auto& c : report.components)
+  bool all_closed = !run.components.empty();
+  for(const auto& c : run.components)
   {
     if(!c.closed) all_closed = false;
     genus += c.genus;
     cycle_rank += c.cycle_rank;
   }
   if(!all_closed) genus = -1;
+  std::size_t unmapped = 0;
+  for(long n : run.node_of) unmapped += n == -1;
+
+  gcs::Skeleton_evaluation evaluation;
+  gcs::Ground_truth_evaluation truth_evaluation;
+  try
+  {
+    if(opt.evaluate)
+    {
+      if(CGAL::is_triangle_mesh(mesh))
+        evaluation = gcs::evaluate_skeleton(mesh, skeleton);
+      else
+      {
+        // The evaluation takes triangles: measure on a triangulated copy (same vertices).
+        Mesh triangulated = mesh;
+        PMP::triangulate_faces(triangulated);
+        evaluation = gcs::evaluate_skeleton(triangulated, skeleton);
+      }
+    }
+    if(!truth.empty()) truth_evaluation = gcs::evaluate_against_ground_truth(skeleton, truth);
+  }
+  catch(const std::exception& e)
+  {
+    fail(std::string("the evaluation failed (the outputs are written): ") + e.what());
+  }
 
   if(opt.json)
   {
     std::ostringstream j;
     j << std::setprecision(6);
-    j << "{\"input\": " << json_string(opt.input) << ", \"vertices\": " << num_vertices(mesh)
-      << ", \"faces\": " << num_faces(mesh) << ", \"components\": " << report.components.size()
-      << ", \"genus\": " << genus << ", \"nodes\": " << num_vertices(skeleton)
-      << ", \"edges\": " << num_edges(skeleton) << ", \"cycle_rank\": " << cycle_rank
-      << ", \"iterations\": " << report.iterations << ", \"seconds\": " << seconds
-      << ", \"converged\": " << (report.converged ? "true" : "false")
-      << ", \"topology_verified\": " << (report.topology_verified ? "true" : "false")
-      << ", \"nodes_inside\": " << (report.nodes_inside ? "true" : "false")
-      << ", \"repairs\": " << report.repairs << ", \"retries\": " << report.retries
-      << ", \"seed\": " << opt.seed << ", \"component_genus\": [";
-    for(std::size_t c = 0; c < report.components.size(); ++c)
-      j << (c ? ", " : "") << report.components[c].genus;
+    j << "{\"input\": " << json_string(opt.input) << ", \"method\": \"" << (mcf ? "mcf" : "gcs")
+      << "\", \"vertices\": " << num_vertices(mesh) << ", \"faces\": " << num_faces(mesh)
+      << ", \"components\": " << run.components.size() << ", \"genus\": " << genus
+      << ", \"nodes\": " << num_vertices(skeleton) << ", \"edges\": " << num_edges(skeleton)
+      << ", \"cycle_rank\": " << cycle_rank << ", \"iterations\": " << run.iterations
+      << ", \"seconds\": " << run.seconds << ", \"converged\": " << json_bool(run.converged)
+      << ", \"topology_verified\": " << json_bool(run.topology_verified)
+      << ", \"nodes_inside\": " << json_bool(run.nodes_inside) << ", \"unmapped_vertices\": " << unmapped;
+    if(run.has_gcs_counts)
+      j << ", \"repairs\": " << run.repairs << ", \"retries\": " << run.retries << ", \"seed\": " << opt.seed;
+    else
+      j << ", \"repairs\": null, \"retries\": null, \"seed\": null";
+    j << ", \"component_genus\": [";
+    for(std::size_t c = 0; c < run.components.size(); ++c)
+      j << (c ? ", " : "") << run.components[c].genus;
     j << "], \"component_cycle_rank\": [";
-    for(std::size_t c = 0; c < report.components.size(); ++c)
-      j << (c ? ", " : "") << report.components[c].cycle_rank;
-    j << "], \"message\": " << json_string(report.message) << ", \"outputs\": {\"skeleton\": " << json_string(obj)
-      << ", \"map\": " << json_string(map) << ", \"polylines\": " << json_string(polylines) << "}}\n";
+    for(std::size_t c = 0; c < run.components.size(); ++c)
+      j << (c ? ", " : "") << run.components[c].cycle_rank;
+    j << "], \"message\": " << json_string(run.message);
+    if(opt.evaluate) j << ", \"evaluation\": " << evaluation_json(evaluation);
+    if(!truth.empty()) j << ", \"ground_truth\": " << ground_truth_json(opt.ground_truth, truth.size(), truth_evaluation);
+    j << ", \"outputs\": {\"skeleton\": " << json_string(obj) << ", \"map\": " << json_string(map)
+      << ", \"polylines\": " << json_string(polylines) << "}}\n";
     std::cout << j.str();
   }
   if(!opt.quiet)
   {
-    std::cerr << "skeletonize: " << num_vertices(skeleton) << " nodes, " << num_edges(skeleton) << " edges, cycle rank "
-              << cycle_rank << " (genus " << genus << "), " << report.iterations << " iterations, " << seconds
-              << " s\n";
+    std::cerr << "skeletonize: " << (mcf ? "mcf" : "gcs") << ": " << num_vertices(skeleton) << " nodes, "
+              << num_edges(skeleton) << " edges, cycle rank " << cycle_rank << " (genus " << genus << "), "
+              << run.iterations << " iterations, " << run.seconds << " s\n";
+    if(!opt.json && opt.evaluate)
+      std::cerr << "skeletonize: evaluation: " << evaluation.leaves << " leaves, nodes inside "
+                << json_number(evaluation.fraction_nodes_inside) << ", reliability "
+                << json_number(evaluation.reliability_own_node) << ", centredness mean "
+                << json_number(evaluation.centredness_mean) << ", topology "
+                << (evaluation.topology_matches ? "matches" : "does not match") << "\n";
+    if(!opt.json && !truth.empty())
+      std::cerr << "skeletonize: ground truth: node error mean " << json_number(truth_evaluation.node_error_mean)
+                << ", max " << json_number(truth_evaluation.node_error_max) << ", recall "
+                << json_number(truth_evaluation.recall) << ", precision " << json_number(truth_evaluation.precision)
+                << "\n";
     std::cerr << "skeletonize: wrote " << obj << ", " << map << ", " << polylines << "\n";
   }
-  const bool certified = report.topology_verified || !all_closed;
-  if(!certified || !report.message.empty())
-    std::cerr << "skeletonize: warning: " << (report.message.empty() ? "topology not certified" : report.message) << "\n";
+  const bool certified = run.topology_verified || !all_closed;
+  if(!certified || !run.message.empty())
+    std::cerr << "skeletonize: warning: " << (run.message.empty() ? "topology not certified" : run.message) << "\n";
   return certified ? 0 : 3;
 }
