@@ -24,7 +24,7 @@ function(gcs_add_test_binary name)
   endforeach()
 endfunction()
 
-gcs_add_test_binary(test_skeleton_properties generated_shapes cgal_meshes reproducibility)
+gcs_add_test_binary(test_skeleton_properties generated_shapes ground_truth cgal_meshes reproducibility)
 gcs_add_test_binary(test_api_and_inputs mesh_types_and_kernels mcf_compatibility parameters_and_steps
                     unusual_input tool_inputs evaluation)
 set_tests_properties(test_api_and_inputs.tool_inputs PROPERTIES FIXTURES_SETUP tool_inputs)

@@ -18,6 +18,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/evaluation.h>
 
 #include <cmath>
 #include <string>
@@ -47,12 +48,13 @@ Result skeletonize(Mesh& mesh, unsigned seed = 0)
 Mesh read_cgal_mesh(const std::string& name) { return gcs_test::read_cgal_mesh<Mesh>(name); }
 
 // Every guarantee on a closed connected mesh of genus g.
-void check_closed_shape(const std::string& name, Mesh& mesh, long genus)
+Result check_closed_shape(const std::string& name, Mesh& mesh, long genus)
 {
+  Result r;
   BOOST_TEST_CONTEXT(name)
   {
     BOOST_TEST_REQUIRE(CGAL::is_closed(mesh));
-    Result r = skeletonize(mesh);
+    r = skeletonize(mesh);
     BOOST_TEST(gcs_test::mapping_violation(mesh, r.skeleton, r.node) == "");
     BOOST_TEST(gcs_test::skeleton_components(r.skeleton) == 1u);
     BOOST_TEST(gcs_test::cycle_rank(r.skeleton) == genus);
@@ -65,6 +67,7 @@ void check_closed_shape(const std::string& name, Mesh& mesh, long genus)
                             << " nodes, " << r.report.iterations << " iterations, " << r.report.repairs
                             << " repairs, " << r.report.retries << " retries");
   }
+  return r;
 }
 
 } // namespace
@@ -89,6 +92,60 @@ BOOST_AUTO_TEST_CASE(tube_junctions)
   {
     gcs_test::Shape s = gcs_test::tube_junction(arms);
     check_closed_shape(s.name, s.mesh, s.genus);
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// Against the known skeletons of the generated tube shapes
+// (generated_shapes.h). Every shape: the guarantees of check_closed_shape;
+// its ground-truth figures are printed (doc/quality.md tabulates them
+// against MCF). Tubes without junctions (where a centred node is well
+// defined everywhere): the targets, node error mean <= 6% and 95th
+// percentile <= 20% of the local radius, recall and precision >= 0.99.
+BOOST_AUTO_TEST_SUITE(ground_truth)
+
+namespace {
+gcs::Ground_truth_evaluation against_truth(const gcs_test::Shape& s, const Skeleton& skeleton)
+{
+  std::vector<gcs::Ground_truth_polyline<gcs_test::K::Point_3> > truth;
+  for(const auto& p : s.skeleton) truth.push_back({p.points, p.radius});
+  return gcs::evaluate_against_ground_truth(skeleton, truth);
+}
+} // namespace
+
+BOOST_AUTO_TEST_CASE(whole_catalogue)
+{
+  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+  {
+    gcs_test::Shape s = entry.make();
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST_MESSAGE(s.name << ": node error mean " << e.node_error_mean << ", p95 " << e.node_error_p95
+                              << ", recall " << e.recall << ", precision " << e.precision << ", leaves "
+                              << e.skeleton_leaves << " / " << e.truth_leaves);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(tubes_without_junctions)
+{
+  for(const char* name : {"capsule", "torus", "curved_tube", "tapered_tube", "tapered_curved_tube", "trefoil_knot"})
+  {
+    for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+    {
+      if(entry.name != name) continue;
+      gcs_test::Shape s = entry.make();
+      Result r = skeletonize(s.mesh);
+      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+      BOOST_TEST_CONTEXT(name)
+      {
+        BOOST_TEST(e.node_error_mean <= 0.06);
+        BOOST_TEST(e.node_error_p95 <= 0.20);
+        BOOST_TEST(e.recall >= 0.99);
+        BOOST_TEST(e.precision >= 0.99);
+        BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      }
+    }
   }
 }
 

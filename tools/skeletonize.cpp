@@ -59,7 +59,7 @@ const char* const usage_text =
   "usage: skeletonize INPUT [-o PREFIX] [--method gcs|mcf] [--json] [--evaluate]\n"
   "                   [--ground-truth FILE] [--quiet] [--seed N]\n"
   "                   [--initial-seeds N] [--reduction-ratio R] [--eccentricity-weight W]\n"
-  "                   [--max-iterations N]\n"
+  "                   [--max-iterations N] [--node-spacing S]\n"
   "\n"
   "Extracts the curve skeleton of the mesh INPUT (.off, .obj, .ply, .stl) and writes:\n"
   "  PREFIX.skeleton.obj   'v x y z' per node, 'l i j' per edge (1-based)\n"
@@ -86,6 +86,8 @@ const char* const usage_text =
   "  --reduction-ratio R       seed target = R * current nodes, capped; in (0, 1] (default 0.7)\n"
   "  --eccentricity-weight W   weight of the eccentricity term, >= 0 (default 1)\n"
   "  --max-iterations N        outer iterations at most (default 100)\n"
+  "  --node-spacing S          refined nodes every S local radii along tubes, >= 0; 0: the\n"
+  "                            converged graph, about one node per part (default 1)\n"
   "  -h, --help                this text\n"
   "\n"
   "Without --json, --evaluate and --ground-truth print their main figures on stderr.\n"
@@ -103,6 +105,7 @@ struct Options
   bool json = false, quiet = false, evaluate = false;
   double initial_seeds = 200, reduction_ratio = 0.7, eccentricity_weight = 1;
   unsigned max_iterations = 100;
+  double node_spacing = 1;
   std::vector<std::string> gcs_only_given;  // the gcs-only options on the command line
 };
 
@@ -158,6 +161,7 @@ Options parse(int argc, char** argv)
     else if(a == "--reduction-ratio") { gcs_only(); o.reduction_ratio = parse_number(a, value()); }
     else if(a == "--eccentricity-weight") { gcs_only(); o.eccentricity_weight = parse_number(a, value()); }
     else if(a == "--max-iterations") { gcs_only(); o.max_iterations = parse_count(a, value()); }
+    else if(a == "--node-spacing") { gcs_only(); o.node_spacing = parse_number(a, value()); }
     else if(!a.empty() && a[0] == '-') fail("unknown option " + a, true);
     else if(o.input.empty()) o.input = a;
     else fail("more than one input file given ('" + o.input + "', '" + a + "')", true);
@@ -171,6 +175,7 @@ Options parse(int argc, char** argv)
   if(!(o.reduction_ratio > 0 && o.reduction_ratio <= 1)) fail("--reduction-ratio must be in (0, 1]", true);
   if(!(o.eccentricity_weight >= 0)) fail("--eccentricity-weight must be non-negative", true);
   if(o.max_iterations == 0) fail("--max-iterations must be positive", true);
+  if(!(o.node_spacing >= 0) || !std::isfinite(o.node_spacing)) fail("--node-spacing must be a finite number >= 0", true);
   if(o.prefix.empty())
   {
     std::string base = o.input.substr(o.input.find_last_of("/\\") + 1);
@@ -287,7 +292,7 @@ Run run_gcs(Mesh& mesh, const Options& opt)
       mesh, run.skeleton, node,
       np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
                   np::eccentricity_weight(opt.eccentricity_weight),
-                  np::maximum_number_of_iterations(opt.max_iterations),
+                  np::maximum_number_of_iterations(opt.max_iterations), np::node_spacing(opt.node_spacing),
                   np::random_seed(opt.seed).callback(std::function<bool(const gcs::Progress&)>(progress))));
   }
   catch(const gcs::Invalid_input& e)
@@ -325,10 +330,22 @@ std::string mcf_refusal(const Mesh& mesh)
     return "it has faces that are not triangles (triangulate it first, e.g. with "
            "CGAL::Polygon_mesh_processing::triangulate_faces)";
   std::size_t isolated = 0, non_manifold = 0, border = 0, degenerate = 0;
+  // A vertex is non-manifold when the halfedges pointing to it are not all
+  // in the one fan around it: one pass counts them, one circulation per
+  // vertex counts the fan (PMP::is_non_manifold_vertex would walk the whole
+  // mesh for every vertex).
+  std::vector<std::size_t> incoming(mesh.num_vertices(), 0);
+  for(Mesh::Halfedge_index h : mesh.halfedges()) ++incoming[std::size_t(mesh.target(h))];
   for(Mesh::Vertex_index v : mesh.vertices())
   {
-    if(mesh.is_isolated(v)) ++isolated;
-    else if(PMP::is_non_manifold_vertex(v, mesh)) ++non_manifold;
+    if(mesh.is_isolated(v)) { ++isolated; continue; }
+    std::size_t fan = 0;
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_target(mesh.halfedge(v), mesh))
+    {
+      (void)h;
+      ++fan;
+    }
+    if(fan != incoming[std::size_t(v)]) ++non_manifold;
   }
   for(Mesh::Halfedge_index h : mesh.halfedges())
     if(mesh.is_border(h)) ++border;

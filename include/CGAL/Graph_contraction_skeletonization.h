@@ -44,9 +44,14 @@ stops when the graph has no inessential triangle left: a 1D graph.
 
 After each `step()` the current skeleton graph (nodes, edges, essential and
 inessential triangles) and the clusters can be read. `run()` iterates to
-convergence and then *certifies* the topology: on a closed component of genus
-g the skeleton is connected and has exactly g independent cycles, or the
-report says which component fails and why.
+convergence, *certifies* the topology (on a closed component of genus g the
+skeleton is connected and has exactly g independent cycles, or the report
+says which component fails and why) and *refines* the graph: every cluster
+with one or two neighbours is cut into slices about `node_spacing` local radii
+long, one node each, at the centre of the slice's cross-section; a junction
+cluster stays one node, where its arms' axes meet. The refined skeleton is a
+subdivision of the converged graph (same topology); from then on the accessors
+below describe it, and the clusters are its slices.
 
 \tparam TriangleMesh a model of `FaceListGraph` (faces of any degree >= 3 are
         accepted and fan-triangulated internally)
@@ -141,6 +146,7 @@ public:
     settings_.eccentricity_weight = double(choose_parameter(get_parameter(np, gnp::eccentricity_weight_t()), 1.));
     settings_.maximum_number_of_iterations =
       unsigned(choose_parameter(get_parameter(np, gnp::maximum_number_of_iterations_t()), 100u));
+    settings_.node_spacing = double(choose_parameter(get_parameter(np, gnp::node_spacing_t()), 1.));
     settings_.random_seed = unsigned(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
     verbose_ = choose_parameter(get_parameter(np, internal_np::verbose), false);
     set_callback(np, get_parameter(np, internal_np::callback));
@@ -171,7 +177,8 @@ public:
   bool converged() const { return core_->converged(); }
 
   /// Iterates to convergence, certifies the topology (repairing clusters or
-  /// restarting with another seed where the certificate fails) and moves any
+  /// restarting with another seed where the certificate fails), refines the
+  /// graph into one node per slice (unless `node_spacing` is 0) and moves any
   /// node found outside the shape inside it.
   Report run()
   {
@@ -195,15 +202,17 @@ public:
 
   /// \name The current skeleton graph
   /// @{
-  std::size_t number_of_nodes() const { return core_->skeleton_graph().number_of_nodes(); }
-  std::size_t number_of_edges() const { return core_->skeleton_graph().number_of_edges(); }
+  std::size_t number_of_nodes() const { return core_->output_number_of_nodes(); }
+  std::size_t number_of_edges() const { return core_->output_edges().size(); }
 
-  /// Position of node `i`: its cluster's area-weighted centroid (or, after
-  /// `run()`, the interior point that replaced a centroid lying outside).
+  /// Position of node `i`: between steps, its cluster's area-weighted
+  /// centroid; after `run()`, the refined node's position (the centre of its
+  /// slice's cross-section, a junction where its arms' axes meet, or an
+  /// interior point that replaced a position outside the shape).
   Point node_point(std::size_t i) const
   {
     double p[3];
-    surface_.to_input(core_->node_point(Index(i)), p);
+    surface_.to_input(core_->output_point(Index(i)), p);
     return Point(p[0], p[1], p[2]);
   }
 
@@ -211,10 +220,7 @@ public:
   std::vector<std::pair<std::size_t, std::size_t> > edges() const
   {
     std::vector<std::pair<std::size_t, std::size_t> > out;
-    const auto& g = core_->skeleton_graph().graph;
-    for(Index a = 0; a < number_of_nodes(); ++a)
-      for(const Index* b = g.neighbours_begin(a); b != g.neighbours_end(a); ++b)
-        if(*b > a) out.emplace_back(a, *b);
+    for(const auto& e : core_->output_edges()) out.emplace_back(e[0], e[1]);
     return out;
   }
 
@@ -224,7 +230,7 @@ public:
   std::vector<std::array<std::size_t, 3> > inessential_triangles() const { return triangles(false); }
 
   /// The node (cluster) of mesh vertex `v`.
-  std::size_t node_of(vertex_descriptor v) const { return core_->clustering().label(Index(get(vertex_index_, v))); }
+  std::size_t node_of(vertex_descriptor v) const { return core_->output_node_of(Index(get(vertex_index_, v))); }
   /// @}
 
   /// \name Output
@@ -249,12 +255,12 @@ public:
     {
       const auto s = boost::add_vertex(skeleton);
       double p[3];
-      surface_.to_input(core_->node_point(Index(i)), p);
+      surface_.to_input(core_->output_point(Index(i)), p);
       skeleton[s].point = Skeleton_point(p[0], p[1], p[2]);
     }
     for(const auto& e : edges()) boost::add_edge(e.first, e.second, skeleton);
     for(std::size_t i = 0; i < vertices_.size(); ++i)
-      skeleton[core_->clustering().label(Index(i))].vertices.push_back(vertices_[i]);
+      skeleton[core_->output_node_of(Index(i))].vertices.push_back(vertices_[i]);
   }
 
   /// Writes the node of every mesh vertex into `vertex_to_node`, a writable
@@ -264,7 +270,7 @@ public:
   void fill_vertex_to_node_map(VertexToNodeMap vertex_to_node) const
   {
     for(std::size_t i = 0; i < vertices_.size(); ++i)
-      put(vertex_to_node, vertices_[i], core_->clustering().label(Index(i)));
+      put(vertex_to_node, vertices_[i], std::size_t(core_->output_node_of(Index(i))));
   }
   /// @}
 
@@ -288,6 +294,8 @@ private:
       throw Invalid_input("reduction_ratio must be in (0, 1]");
     if(!(settings_.eccentricity_weight >= 0) || !std::isfinite(settings_.eccentricity_weight))
       throw Invalid_input("eccentricity_weight must be a finite non-negative number");
+    if(!(settings_.node_spacing >= 0) || !std::isfinite(settings_.node_spacing))
+      throw Invalid_input("node_spacing must be a finite non-negative number");
     if(settings_.maximum_number_of_iterations == 0)
       throw Invalid_input("maximum_number_of_iterations must be positive");
   }

@@ -21,6 +21,7 @@ struct initial_seed_count_t {};
 struct reduction_ratio_t {};
 struct eccentricity_weight_t {};
 struct maximum_number_of_iterations_t {};
+struct node_spacing_t {};
 
 } // namespace internal_np
 
@@ -66,6 +67,17 @@ CGAL::Named_function_parameters<T, internal_np::maximum_number_of_iterations_t>
 maximum_number_of_iterations(const T& t)
 {
   return CGAL::Named_function_parameters<T, internal_np::maximum_number_of_iterations_t>(t);
+}
+
+/// \ingroup PkgGraphContractionSkeletonNamedParameters
+/// Spacing of the output's nodes along tubes, in local radii (non-negative, default 1): the
+/// refinement step cuts every cluster with one or two neighbours into slices this many local
+/// radii long, one node each. 0 outputs one node per cluster (the paper's skeleton without
+/// refinement).
+template <typename T>
+CGAL::Named_function_parameters<T, internal_np::node_spacing_t> node_spacing(const T& t)
+{
+  return CGAL::Named_function_parameters<T, internal_np::node_spacing_t>(t);
 }
 
 /// \ingroup PkgGraphContractionSkeletonNamedParameters

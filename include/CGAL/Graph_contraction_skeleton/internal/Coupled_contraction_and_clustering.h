@@ -10,6 +10,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_COUPLED_CONTRACTION_AND_CLUSTERING_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Level_set_slicing.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/node_placement.h>
@@ -49,6 +50,9 @@ struct Settings
   /// that reaches it stops there; a retry after a stall (which contracts
   /// more gently) may take (k + 1) times as many in its k-th attempt.
   unsigned maximum_number_of_iterations = 100;
+  /// Node spacing along tubes in the refined output, in local radii (0: one
+  /// node per cluster, no refinement).
+  double node_spacing = 1.0;
   /// Seed of the random choices (ties in greedy seed selection, random fill).
   unsigned random_seed = 0;
 };
@@ -147,6 +151,7 @@ public:
     stalled_steps_ = 0;
     fewest_nodes_ = G_.number_of_nodes();
     node_points_.clear();
+    has_refined_ = false;
   }
 
   bool converged() const { return G_.converged(); }
@@ -174,6 +179,7 @@ public:
     if(clustering_.number_of_clusters() == before && !dissolve_blocked_cluster()) split_multiple_contacts();
     G_.build(surface_, clustering_);
     node_points_.clear();
+    has_refined_ = false;
     ++iterations_;
     return true;
   }
@@ -197,8 +203,86 @@ public:
       if(!closed_failure || attempt == max_retries) break;
     }
     report.nodes_relocated = place_nodes_inside();
+    report.nodes_relocated += refine();
     evaluate(report);
     compose_message(report);
+  }
+
+  /// Algorithm 1, line 7 (Level_set_slicing.h): once converged, the surface
+  /// is sliced into rings one local radius long, each a node. The slicing
+  /// is kept only if it has the topology the certificate established (per
+  /// component, cycle rank = genus); else it is tried with bands twice and
+  /// four times as many edges wide, and else the converged graph is output.
+  /// Returns the number of refined nodes that had to be moved inside.
+  std::size_t refine()
+  {
+    has_refined_ = false;
+    if(!G_.converged() || !(settings_.node_spacing > 0)) return 0;
+    const Interior_depth& depth = depth_;
+    Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
+                              [&depth](const double* p, double* q) { depth.closest_point(p, q); });
+    bool ok = false;
+    for(double edges_per_band : {1.5, 3., 6.})
+    {
+      refined_ = slicing.slice(settings_.node_spacing, edges_per_band);
+      if((ok = has_input_topology(refined_))) break;
+    }
+    if(!ok) return 0;
+    std::vector<char> closed(refined_.number_of_nodes(), 1);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
+      if(!topo_.is_closed(topo_.component[v])) closed[refined_.vertex_node[v]] = 0;
+    has_refined_ = true;
+    return move_nodes_inside(surface_, refined_.vertex_node, closed, depth_, normal_, 1e-9 * mean_edge_,
+                             refined_.xyz);
+  }
+
+  /// Whether a refined skeleton has, per component, one connected piece with
+  /// as many independent cycles as the component has handles (borders
+  /// capped).
+  bool has_input_topology(const Refined_skeleton& r) const
+  {
+    const std::size_t nc = topo_.number_of_components;
+    std::vector<long> nodes(nc, 0), edges(nc, 0), pieces(nc, 0);
+    std::vector<Index> node_component(r.number_of_nodes(), no_index);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v) node_component[r.vertex_node[v]] = topo_.component[v];
+    for(Index a = 0; a < r.number_of_nodes(); ++a)
+    {
+      if(node_component[a] == no_index) return false;  // a node without vertices
+      ++nodes[node_component[a]];
+    }
+    Union_find uf(r.number_of_nodes());
+    for(const auto& e : r.edges)
+    {
+      if(node_component[e[0]] != node_component[e[1]]) return false;
+      ++edges[node_component[e[0]]];
+      uf.unite(e[0], e[1]);
+    }
+    for(Index a = 0; a < r.number_of_nodes(); ++a)
+      if(uf.find(a) == a) ++pieces[node_component[a]];
+    for(Index c = 0; c < nc; ++c)
+    {
+      const long genus = topo_.component_vertices[c] > 1 ? topo_.genus(c) : 0;
+      if(pieces[c] != 1 || edges[c] - nodes[c] + 1 != genus) return false;
+    }
+    return true;
+  }
+
+  /// The skeleton that is output: the refined one after run(), else K.
+  std::size_t output_number_of_nodes() const
+  {
+    return has_refined_ ? refined_.number_of_nodes() : G_.number_of_nodes();
+  }
+  const double* output_point(Index a) const { return has_refined_ ? refined_.point(a) : node_point(a); }
+  Index output_node_of(Index v) const { return has_refined_ ? refined_.vertex_node[v] : clustering_.label(v); }
+  /// Edges (a, b), a < b, sorted.
+  std::vector<std::array<Index, 2> > output_edges() const
+  {
+    if(has_refined_) return refined_.edges;
+    std::vector<std::array<Index, 2> > out;
+    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
+        if(*b > a) out.push_back({a, *b});
+    return out;
   }
 
   /// Node positions: the cluster centroids, except where run() moved one
@@ -220,16 +304,16 @@ public:
                              node_points_);
   }
 
-  /// Topology, insideness and convergence of the current state.
+  /// Topology, insideness and convergence of the current output.
   void evaluate(Skeletonization_report& report) const
   {
     report.converged = G_.converged();
     report.iterations = iterations_;
     const std::size_t nc = topo_.number_of_components;
+    const std::size_t k = output_number_of_nodes();
     report.components.assign(nc, Component_topology());
-    const std::vector<Index>& label = clustering_.labels();
-    std::vector<Index> node_component(G_.number_of_nodes(), 0);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v) node_component[label[v]] = topo_.component[v];
+    std::vector<Index> node_component(k, 0);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v) node_component[output_node_of(v)] = topo_.component[v];
     for(Index c = 0; c < nc; ++c)
     {
       Component_topology& t = report.components[c];
@@ -237,13 +321,8 @@ public:
       t.closed = topo_.is_closed(c);
       t.genus = topo_.genus(c);
     }
-    for(Index a = 0; a < G_.number_of_nodes(); ++a)
-    {
-      Component_topology& t = report.components[node_component[a]];
-      ++t.nodes;
-      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
-        if(*b > a) ++t.cycle_rank;  // counts edges first
-    }
+    for(Index a = 0; a < k; ++a) ++report.components[node_component[a]].nodes;
+    for(const auto& e : output_edges()) ++report.components[node_component[e[0]]].cycle_rank;  // edges first
     bool all = true;
     for(auto& t : report.components)
     {
@@ -256,11 +335,11 @@ public:
     // Insideness is a claim about closed components: every node of one lies
     // strictly inside the shape.
     report.nodes_inside = true;
-    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+    for(Index a = 0; a < k; ++a)
     {
       const Component_topology& t = report.components[node_component[a]];
       if(t.vertices == 1) continue;
-      if(!t.closed || !depth_.is_strictly_inside(node_point(a))) { report.nodes_inside = false; break; }
+      if(!t.closed || !depth_.is_strictly_inside(output_point(a))) { report.nodes_inside = false; break; }
     }
   }
 
@@ -617,6 +696,8 @@ private:
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
   std::vector<double> node_points_;  // set by place_nodes_inside()
+  Refined_skeleton refined_;         // set by refine()
+  bool has_refined_ = false;
   Callback callback_;
 };
 

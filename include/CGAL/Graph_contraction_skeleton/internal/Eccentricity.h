@@ -119,6 +119,13 @@ public:
     return sign * len;
   }
 
+  /// The point of the surface closest to `c`, into `out`.
+  void closest_point(const double c[3], double out[3]) const
+  {
+    const Point q = tree_->closest_point(Point(c[0], c[1], c[2]));
+    out[0] = q.x(); out[1] = q.y(); out[2] = q.z();
+  }
+
   /// Whether `c` is strictly inside the closed surface: away from it and
   /// inside by the parity of ray crossings, voted over three rays (a ray
   /// that grazes an edge miscounts; two of three do not).

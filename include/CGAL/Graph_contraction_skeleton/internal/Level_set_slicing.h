@@ -1,0 +1,736 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Algorithm 1, line 7, refinement by rings grown from a tip. The paper grows
+// new ring clusters one vertex ring at a time from cluster boundaries; the
+// converged clusters' boundaries, though, are wherever the Lloyd moves left
+// them (long oblique curves, strips along a tube), and rings grown from them
+// inherit that. So the rings are grown from a tip of the shape instead, and
+// measured in local radii:
+//
+//  1. per component, the root is the vertex farthest (on the surface) from
+//     an arbitrary one: the end of a longest part;
+//  2. a first distance from the root, cut into thin bands, gives the local
+//     radius r(v) of every vertex (the RMS radius of its band's ring);
+//  3. a second distance from the root, with edges weighted by 1 / r, is cut
+//     into bands `spacing` wide: every connected piece of a band is a ring
+//     one local radius long (or a cap, or a junction) and becomes a node;
+//     nodes whose pieces share a mesh edge are joined;
+//  4. ends shorter than one local radius (bumps) join their neighbour;
+//  5. a node sits at the centroid of the level curve through the middle of
+//     its piece (the centre of a cross-section); an end node at the level
+//     1.5 local radii from its tip (a round cap's centre); a junction where
+//     the axes of its arms meet.
+//
+// The pieces are a clustering of the surface like the converged one, and the
+// caller checks them with the same certificate (cycle rank = genus); when it
+// fails (a handle thinner than a band), the caller falls back on the
+// converged clustering.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+/// The output skeleton: nodes, edges and the node of every surface vertex.
+struct Refined_skeleton
+{
+  std::vector<double> xyz;                  ///< 3 per node
+  std::vector<std::array<Index, 2> > edges; ///< (a, b) with a < b, sorted, unique
+  std::vector<Index> vertex_node;           ///< per surface vertex
+
+  std::size_t number_of_nodes() const { return xyz.size() / 3; }
+  const double* point(Index a) const { return &xyz[3 * std::size_t(a)]; }
+};
+
+class Level_set_slicing
+{
+public:
+  /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q)`:
+  /// the surface point q closest to p.
+  Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
+                    const std::function<bool(const double*)>& inside,
+                    const std::function<void(const double*, double*)>& closest)
+    : g_(g), topo_(topo), inside_(inside), closest_(closest)
+  {
+    double sum = 0;
+    for(const auto& e : g_.edge_ends) sum += length(e[0], e[1]);
+    mean_edge_ = g_.edge_ends.empty() ? 1. : sum / double(g_.edge_ends.size());
+  }
+
+  /// The pieces as a clustering (valid after run()).
+  const std::vector<Index>& labels() const { return label_; }
+  std::size_t number_of_pieces() const { return k_; }
+
+  /// Steps 1 and 2: the roots and the local radius (once).
+  void prepare()
+  {
+    const std::size_t n = g_.number_of_vertices();
+    find_roots();
+    std::vector<double> d(n);
+    dijkstra(std::vector<double>(), d);
+    const double thin = 2 * mean_edge_;
+    std::vector<long> band(n);
+    for(Index v = 0; v < n; ++v) band[v] = long(std::floor(d[v] / thin));
+    pieces_of(band);
+    band_ = band;
+    const std::vector<double> piece_radius = thickness(rms_radius(), thin);
+    ring_radius_.resize(n);
+    local_edge_.resize(n);
+    for(Index v = 0; v < n; ++v)
+    {
+      ring_radius_[v] = piece_radius[label_[v]];
+      double edge = 0;
+      std::size_t count = 0;
+      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { edge += length(v, *p); ++count; }
+      local_edge_[v] = count ? edge / double(count) : mean_edge_;
+    }
+    choose_source_rings();
+  }
+
+  /// Steps 3 to 5 with bands `spacing` local radii wide, and at least
+  /// `edges_per_band` edges wide: narrower, a band's vertices fall apart
+  /// into scattered pieces (a ring of pieces around a tube, a spurious
+  /// cycle), so on a coarse part of the mesh the spacing grows.
+  Refined_skeleton slice(double spacing, double edges_per_band)
+  {
+    if(roots_.empty()) prepare();
+    spacing_ = spacing;
+    const std::size_t n = g_.number_of_vertices();
+    radius_.resize(n);
+    for(Index v = 0; v < n; ++v) radius_[v] = std::max(ring_radius_[v], edges_per_band * local_edge_[v] / spacing_);
+    dijkstra(radius_, value_);
+    smooth(value_, 4);
+    std::vector<long> band(n);
+    for(Index v = 0; v < n; ++v) band[v] = long(std::floor(value_[v] / spacing_));
+    pieces_of(band);
+    band_ = band;
+    join_at_saddles();
+    adjacency();
+    split_tips();
+    for(int round = 0; round < 64 && prune_short_ends(); ++round) {}
+    Refined_skeleton out = skeleton();
+    // An end whose level curve's centre lies near the surface is a tongue
+    // where two fronts met (on a loop), not the centre of a cap; so is an
+    // end within a local radius of its neighbour's node. Both join the
+    // neighbour.
+    for(int round = 0; round < 8 && merge_shallow_ends(out); ++round) out = skeleton();
+    centre_on_cross_sections(out, 2);
+    for(Index c = 0; c < k_; ++c)
+      if(degree(c) >= 3) climb_to_medial_point(c, out);
+    centre_on_cross_sections(out, 1);
+    return out;
+  }
+
+private:
+  double length(Index a, Index b) const
+  {
+    const double *p = g_.point(a), *q = g_.point(b);
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  }
+
+  /// Distance from the roots along mesh edges, each edge's length divided by
+  /// the mean of its ends' `scale` (none: plain length).
+  void dijkstra(const std::vector<double>& scale, std::vector<double>& d) const
+  {
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+    d.assign(g_.number_of_vertices(), std::numeric_limits<double>::infinity());
+    for(Index r : roots_) { d[r] = 0; queue.push(Item(0., r)); }
+    while(!queue.empty())
+    {
+      const Item top = queue.top();
+      queue.pop();
+      const Index v = top.second;
+      if(top.first > d[v]) continue;
+      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+      {
+        const double w = scale.empty() ? length(v, *p) : 2 * length(v, *p) / (scale[v] + scale[*p]);
+        if(d[v] + w < d[*p]) { d[*p] = d[v] + w; queue.push(Item(d[*p], *p)); }
+      }
+    }
+    for(double& x : d)
+      if(!std::isfinite(x)) x = 0;  // isolated vertices
+  }
+
+  /// 1. One root per component: the farthest vertex from its first vertex.
+  void find_roots()
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::vector<char> has(topo_.number_of_components, 0);
+    roots_.clear();
+    for(Index v = 0; v < n; ++v)
+      if(!has[topo_.component[v]]) { has[topo_.component[v]] = 1; roots_.push_back(v); }
+    std::vector<double> d;
+    dijkstra(std::vector<double>(), d);
+    std::vector<Index> far(topo_.number_of_components, no_index);
+    for(Index v = 0; v < n; ++v)
+    {
+      Index& f = far[topo_.component[v]];
+      if(f == no_index || d[v] > d[f]) f = v;
+    }
+    roots_.clear();
+    for(Index f : far)
+      if(f != no_index) roots_.push_back(f);
+  }
+
+  /// The distance is measured from a ring rather than a point: a point
+  /// source makes a fake end where it sits (on a loop, which has no tip),
+  /// a ring around a tube makes cross-sections on both sides. Per
+  /// component, the middle ring of the longest chain of thin rings (pieces
+  /// with two neighbours): far from junctions, so that the band around it
+  /// is a piece of plain tube. A component without rings keeps its point.
+  void choose_source_rings()
+  {
+    const std::size_t nc = topo_.number_of_components;
+    std::vector<Index> piece_component(k_, 0);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) piece_component[label_[v]] = topo_.component[v];
+    std::vector<char> seen(k_, 0);
+    std::vector<Index> best(nc, no_index);
+    std::vector<std::size_t> best_length(nc, 0);
+    for(Index start = 0; start < k_; ++start)
+    {
+      if(seen[start] || degree(start) != 2) continue;
+      // The chain through `start`, walked both ways.
+      std::vector<Index> side[2];
+      seen[start] = 1;
+      for(int dir = 0; dir < 2; ++dir)
+      {
+        Index prev = start, cur = adj_begin(start)[dir];
+        while(degree(cur) == 2 && !seen[cur])
+        {
+          seen[cur] = 1;
+          side[dir].push_back(cur);
+          const Index next = adj_begin(cur)[0] == prev ? adj_begin(cur)[1] : adj_begin(cur)[0];
+          prev = cur;
+          cur = next;
+        }
+      }
+      std::vector<Index> chain(side[1].rbegin(), side[1].rend());
+      chain.push_back(start);
+      chain.insert(chain.end(), side[0].begin(), side[0].end());
+      const Index c = piece_component[start];
+      if(chain.size() > best_length[c]) { best_length[c] = chain.size(); best[c] = chain[chain.size() / 2]; }
+    }
+    std::vector<Index> roots;
+    std::vector<char> has_ring(nc, 0);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+      if(best[topo_.component[v]] != no_index && label_[v] == best[topo_.component[v]])
+      {
+        roots.push_back(v);
+        has_ring[topo_.component[v]] = 1;
+      }
+    for(Index r : roots_)
+      if(!has_ring[topo_.component[r]]) roots.push_back(r);
+    roots_.swap(roots);
+  }
+
+  /// Connected pieces of equal `band`.
+  void pieces_of(const std::vector<long>& band)
+  {
+    const std::size_t n = g_.number_of_vertices();
+    Union_find uf(n);
+    for(const auto& e : g_.edge_ends)
+      if(band[e[0]] == band[e[1]]) uf.unite(e[0], e[1]);
+    label_.assign(n, no_index);
+    std::vector<Index> id(n, no_index);
+    k_ = 0;
+    for(Index v = 0; v < n; ++v)
+    {
+      const Index r = uf.find(v);
+      if(id[r] == no_index) id[r] = Index(k_++);
+      label_[v] = id[r];
+    }
+  }
+
+  /// Edge-path distances are jagged (their level curves zigzag along mesh
+  /// edges), which makes islands and pinches where a band boundary runs;
+  /// a few rounds of averaging with the neighbours straighten them.
+  void smooth(std::vector<double>& f, int rounds) const
+  {
+    std::vector<double> next(f.size());
+    for(int r = 0; r < rounds; ++r)
+    {
+      for(Index v = 0; v < g_.number_of_vertices(); ++v)
+      {
+        double sum = 0;
+        std::size_t count = 0;
+        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { sum += f[*p]; ++count; }
+        next[v] = count ? 0.5 * f[v] + 0.5 * sum / double(count) : f[v];
+      }
+      f.swap(next);
+    }
+  }
+
+  /// Where pieces meet at a point rather than along curves (three labels in
+  /// one triangle: a band boundary through a saddle, or a face spanning
+  /// three bands on a coarse mesh), the adjacency has a spurious cycle: such
+  /// pieces are joined, so that the boundaries between pieces are disjoint
+  /// circles and the certificate applies.
+  void join_at_saddles()
+  {
+    Union_find uf(k_);
+    std::size_t joins = 0;
+    for(const auto& f : g_.triangles)
+    {
+      const Index a = label_[f[0]], b = label_[f[1]], c = label_[f[2]];
+      if(a != b && b != c && a != c) { uf.unite(a, b); uf.unite(b, c); ++joins; }
+    }
+    if(joins > 0) join(uf);
+  }
+
+  /// Relabels the pieces by the classes of `uf` (numbered in order of their
+  /// smallest piece) and rebuilds the adjacency.
+  void join(Union_find& uf)
+  {
+    std::vector<Index> id(k_, no_index);
+    std::size_t next = 0;
+    for(Index c = 0; c < k_; ++c)
+      if(id[uf.find(c)] == no_index) id[uf.find(c)] = Index(next++);
+    for(Index& l : label_) l = id[uf.find(l)];
+    k_ = next;
+    adjacency();
+  }
+
+  std::vector<double> rms_radius()
+  {
+    std::vector<double> s1(3 * k_, 0.), s2(k_, 0.), w(k_, 0.), out(k_, 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+    {
+      const double* p = g_.point(v);
+      const Index c = label_[v];
+      for(int j = 0; j < 3; ++j) s1[3 * c + j] += p[j];
+      s2[c] += p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
+      w[c] += 1;
+    }
+    round_.assign(k_, 0);
+    for(std::size_t c = 0; c < k_; ++c)
+    {
+      double c2 = 0, centre[3];
+      for(int j = 0; j < 3; ++j) { centre[j] = s1[3 * c + j] / w[c]; c2 += centre[j] * centre[j]; }
+      const double rms = std::sqrt(std::max(0., s2[c] / w[c] - c2));
+      // A flat or bent band is thinner than its RMS radius: the depth of
+      // its centre bounds the thickness too. A round ring has both equal.
+      const double deep = depth(centre);
+      out[c] = std::min(rms, 2 * deep);
+      round_[c] = rms < 1.5 * deep;
+    }
+    return out;
+  }
+
+  /// The thickness at each thin ring: the largest radius of the rings within
+  /// two of their radii of it along a chain of rings, so that the small
+  /// rings of a cap near its tip count with the radius of the tube they end.
+  /// Only rings (pieces with two neighbours) pass radii on; a piece where
+  /// the rings split or merge (a junction, whose RMS radius spans its arms)
+  /// takes the smallest radius of its neighbours.
+  std::vector<double> thickness(const std::vector<double>& ring_radius, double thin)
+  {
+    adjacency();
+    std::vector<double> out(ring_radius);
+    std::vector<Index> hops(k_, no_index), frontier, next, touched;
+    for(Index q = 0; q < k_; ++q)
+    {
+      if(degree(q) != 2 || !round_[q]) continue;
+      const Index range = Index(std::min(1e6, std::ceil(2 * ring_radius[q] / thin)));
+      frontier.assign(1, q);
+      hops[q] = 0;
+      touched.assign(1, q);
+      for(Index h = 1; h <= range && !frontier.empty(); ++h)
+      {
+        next.clear();
+        for(Index p : frontier)
+          for(const Index* b = adj_begin(p); b != adj_end(p); ++b)
+            if(hops[*b] == no_index && degree(*b) <= 2)
+            {
+              hops[*b] = h;
+              touched.push_back(*b);
+              next.push_back(*b);
+              out[*b] = std::max(out[*b], ring_radius[q]);
+            }
+        frontier.swap(next);
+      }
+      for(Index p : touched) hops[p] = no_index;
+    }
+    for(Index q = 0; q < k_; ++q)
+    {
+      if(degree(q) <= 2) continue;
+      double r = std::numeric_limits<double>::infinity();
+      for(const Index* b = adj_begin(q); b != adj_end(q); ++b) r = std::min(r, out[*b]);
+      out[q] = std::min(out[q], r);
+    }
+    return out;
+  }
+
+  /// Pieces are adjacent when a mesh edge joins them across one band
+  /// boundary. On a coarse mesh an edge may skip a band: the pieces it joins
+  /// also meet through the band between them, and counting the skip would
+  /// close a spurious triangle.
+  void adjacency()
+  {
+    std::vector<std::array<Index, 2> > pairs;
+    for(const auto& e : g_.edge_ends)
+    {
+      const Index a = label_[e[0]], b = label_[e[1]];
+      if(a == b) continue;
+      if(!band_.empty() && std::abs(band_[e[0]] - band_[e[1]]) > 1) continue;
+      pairs.push_back({a, b});
+      pairs.push_back({b, a});
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    adj_begin_.assign(k_ + 1, 0);
+    adj_.clear();
+    for(const auto& p : pairs) { ++adj_begin_[p[0] + 1]; adj_.push_back(p[1]); }
+    for(std::size_t c = 0; c < k_; ++c) adj_begin_[c + 1] += adj_begin_[c];
+  }
+  std::size_t degree(Index c) const { return adj_begin_[c + 1] - adj_begin_[c]; }
+  const Index* adj_begin(Index c) const { return adj_.data() + adj_begin_[c]; }
+  const Index* adj_end(Index c) const { return adj_.data() + adj_begin_[c + 1]; }
+
+  /// 4. An end whose tip is less than one local radius beyond the piece it
+  /// hangs from is a bump: it joins that piece.
+  bool prune_short_ends()
+  {
+    std::vector<double> vmax(k_, 0.), vmin(k_, std::numeric_limits<double>::infinity());
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+    {
+      const Index c = label_[v];
+      vmax[c] = std::max(vmax[c], value_[v]);
+      vmin[c] = std::min(vmin[c], value_[v]);
+    }
+    // The base of every end: centroid and RMS radius of the midpoints of
+    // the edges it shares with its neighbour.
+    std::vector<double> s1(3 * k_, 0.), s2(k_, 0.), w(k_, 0.);
+    for(const auto& e : g_.edge_ends)
+      for(Index c : {label_[e[0]], label_[e[1]]})
+      {
+        if(degree(c) != 1 || label_[e[0]] == label_[e[1]]) continue;
+        double mid[3];
+        for(int j = 0; j < 3; ++j) mid[j] = 0.5 * (g_.point(e[0])[j] + g_.point(e[1])[j]);
+        for(int j = 0; j < 3; ++j) s1[3 * c + j] += mid[j];
+        s2[c] += mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2];
+        w[c] += 1;
+      }
+    Union_find uf(k_);
+    std::size_t merged = 0;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) != 1) continue;
+      const Index b = *adj_begin(c);
+      if(degree(b) == 1) continue;  // two pieces in all
+      // The tip's height above where the end starts, in local radii: on a
+      // junction, less than one is a bump; on a tube, an end shorter than a
+      // cap joins the previous ring, which then holds the cap's centre.
+      // A patch on the flank of a tube or the outside of a corner (where
+      // the distance has a local maximum but nothing sticks out) has a base
+      // that runs along the surface: its centre is less than half its
+      // radius deep. The base of a real end is a cross-section.
+      double base[3], c2 = 0;
+      for(int j = 0; j < 3; ++j) { base[j] = s1[3 * c + j] / w[c]; c2 += base[j] * base[j]; }
+      const double base_radius = std::sqrt(std::max(0., s2[c] / w[c] - c2));
+      const bool shallow = vmax[c] - vmin[c] < 3 && depth(base) < 0.3 * base_radius;
+      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
+      if(uf.find(b) != b || uf.find(c) != c) continue;  // one merge per piece and round
+      uf.unite(b, c);
+      ++merged;
+    }
+    if(merged == 0) return false;
+    join(uf);
+    return true;
+  }
+
+  /// A short arm can lie wholly inside the band of the junction it leaves,
+  /// so its piece has no end of its own. A local maximum of the distance
+  /// inside a piece with two or more neighbours whose cap (the vertices
+  /// within a quarter circle, `cap` radii, below it, connected to it) stays
+  /// inside the piece is such an arm's tip: the cap becomes an end piece.
+  void split_tips()
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::vector<Index> cap_of(n, no_index), queue;
+    std::size_t added = 0;
+    for(Index m = 0; m < n; ++m)
+    {
+      const Index c = label_[m];
+      if(degree(c) < 2 || cap_of[m] != no_index) continue;
+      bool peak = true;
+      for(const Index* p = g_.neighbours_begin(m); p != g_.neighbours_end(m) && peak; ++p)
+        peak = value_[*p] < value_[m] || (value_[*p] == value_[m] && *p > m);
+      if(!peak || g_.neighbours_begin(m) == g_.neighbours_end(m)) continue;
+      const double floor_value = value_[m] - cap;
+      const Index id = Index(k_ + added);
+      queue.assign(1, m);
+      cap_of[m] = id;
+      bool contained = true;
+      for(std::size_t h = 0; h < queue.size() && contained; ++h)
+        for(const Index* p = g_.neighbours_begin(queue[h]); p != g_.neighbours_end(queue[h]); ++p)
+        {
+          if(value_[*p] < floor_value) continue;
+          if(label_[*p] != c || (cap_of[*p] != no_index && cap_of[*p] != id)) { contained = false; break; }
+          if(cap_of[*p] == no_index) { cap_of[*p] = id; queue.push_back(*p); }
+        }
+      if(!contained)
+      {
+        for(Index v : queue) cap_of[v] = no_index;
+        continue;
+      }
+      for(Index v : queue) label_[v] = id;
+      ++added;
+    }
+    if(added == 0) return;
+    k_ += added;
+    adjacency();
+  }
+
+  bool merge_shallow_ends(const Refined_skeleton& out)
+  {
+    std::vector<double> r(k_, 0.), count(k_, 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    Union_find uf(k_);
+    std::size_t merged = 0;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) != 1) continue;
+      const Index b = *adj_begin(c);
+      if(degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
+      // Also a leftover of that meeting: an end within a local radius of
+      // the node it hangs from (a real end reaches a cap's centre beyond).
+      const double rc = r[c] / count[c];
+      if(depth(out.point(c)) >= 0.5 * rc && length_between(out.point(c), out.point(b)) >= rc) continue;
+      uf.unite(b, c);
+      ++merged;
+    }
+    if(merged == 0) return false;
+    join(uf);
+    return true;
+  }
+
+  /// 5. Nodes and edges.
+  Refined_skeleton skeleton()
+  {
+    const std::size_t n = g_.number_of_vertices();
+    Refined_skeleton out;
+    out.vertex_node = label_;
+    // The value range of each piece's vertices.
+    std::vector<double> vmax(k_, 0.), vmin(k_, std::numeric_limits<double>::infinity());
+    for(Index v = 0; v < n; ++v)
+    {
+      const Index c = label_[v];
+      vmax[c] = std::max(vmax[c], value_[v]);
+      vmin[c] = std::min(vmin[c], value_[v]);
+    }
+    // The level of each piece's node: the middle of its band; for an end,
+    // 1.5 local radii from its tip, if the piece reaches that far.
+    std::vector<double> level(k_);
+    for(Index c = 0; c < k_; ++c)
+    {
+      level[c] = 0.5 * (vmin[c] + vmax[c]);
+      if(degree(c) != 1) continue;
+      level[c] = std::max(vmax[c] - cap, vmin[c]);
+    }
+    // Level curves: a face crossing a piece's level contributes to that
+    // piece when one of its vertices belongs to it.
+    std::vector<double> s1(3 * k_, 0.), w(k_, 0.), vc(3 * k_, 0.), vw(k_, 0.);
+    for(Index v = 0; v < n; ++v)
+    {
+      for(int j = 0; j < 3; ++j) vc[3 * label_[v] + j] += g_.point(v)[j];
+      vw[label_[v]] += 1;
+    }
+    auto lerp = [&](Index a, Index b, double x, double o[3]) {
+      for(int j = 0; j < 3; ++j) o[j] = g_.point(a)[j] + x * (g_.point(b)[j] - g_.point(a)[j]);
+    };
+    for(const auto& f : g_.triangles)
+    {
+      std::array<Index, 3> s = f;
+      std::sort(s.begin(), s.end(), [&](Index a, Index b) { return value_[a] < value_[b]; });
+      const double f0 = value_[s[0]], f1 = value_[s[1]], f2 = value_[s[2]];
+      for(int i = 0; i < 3; ++i)
+      {
+        const Index c = label_[f[i]];
+        if((i > 0 && c == label_[f[0]]) || (i > 1 && c == label_[f[1]])) continue;
+        const double t = level[c];
+        if(!(t >= f0 && t <= f2 && f2 > f0)) continue;
+        double p[3], q[3];
+        lerp(s[0], s[2], (t - f0) / (f2 - f0), p);
+        if(t < f1) lerp(s[0], s[1], (t - f0) / (f1 - f0), q);
+        else if(f2 > f1) lerp(s[1], s[2], (t - f1) / (f2 - f1), q);
+        else for(int j = 0; j < 3; ++j) q[j] = g_.point(s[1])[j];
+        const double len = length_between(p, q);
+        for(int j = 0; j < 3; ++j) s1[3 * c + j] += len * 0.5 * (p[j] + q[j]);
+        w[c] += len;
+      }
+    }
+    out.xyz.resize(3 * k_);
+    for(Index c = 0; c < k_; ++c)
+      for(int j = 0; j < 3; ++j)
+        out.xyz[3 * c + j] = w[c] > 0 ? s1[3 * c + j] / w[c] : vc[3 * c + j] / vw[c];
+    for(Index c = 0; c < k_; ++c)
+      for(const Index* pb = adj_begin(c); pb != adj_end(c); ++pb)
+        if(*pb > c) out.edges.push_back({c, *pb});
+    return out;
+  }
+
+  /// Level curves of a distance lean on a bend (the inner side is shorter),
+  /// so their centroids slide off the axis. Each node of a tube (one or two
+  /// neighbours) moves to the centroid of the mesh's section by the plane
+  /// through it orthogonal to the local axis (towards its neighbours),
+  /// taken over the faces of its piece and of its neighbours; twice, as the
+  /// axis moves with the nodes. A move that would leave the shape is not made.
+  void centre_on_cross_sections(Refined_skeleton& out, int rounds) const
+  {
+    const std::size_t n = g_.number_of_vertices();
+    // Faces of every piece (a face belongs to the pieces of its vertices).
+    std::vector<Index> begin(k_ + 1, 0), faces;
+    auto for_each_piece = [&](const std::array<Index, 3>& f, auto&& fn) {
+      const Index a = label_[f[0]], b = label_[f[1]], c = label_[f[2]];
+      fn(a);
+      if(b != a) fn(b);
+      if(c != a && c != b) fn(c);
+    };
+    for(const auto& f : g_.triangles) for_each_piece(f, [&](Index c) { ++begin[c + 1]; });
+    for(std::size_t c = 0; c < k_; ++c) begin[c + 1] += begin[c];
+    faces.resize(begin[k_]);
+    {
+      std::vector<Index> fill(begin.begin(), begin.end() - 1);
+      for(Index t = 0; t < g_.triangles.size(); ++t)
+        for_each_piece(g_.triangles[t], [&](Index c) { faces[fill[c]++] = t; });
+    }
+    std::vector<double> piece_radius(k_, 0.), count(k_, 0.);
+    for(Index v = 0; v < n; ++v) { piece_radius[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    for(std::size_t c = 0; c < k_; ++c) piece_radius[c] /= std::max(1., count[c]);
+    std::vector<Index> stamp(g_.triangles.size(), no_index);
+    for(int round = 0; round < rounds; ++round)
+    {
+      std::vector<double> moved(out.xyz);
+      for(Index c = 0; c < k_; ++c)
+      {
+        if(degree(c) == 0 || degree(c) > 2) continue;
+        const double* x = out.point(c);
+        const double* a = out.point(adj_begin(c)[0]);
+        const double* b = degree(c) == 2 ? out.point(adj_begin(c)[1]) : x;
+        double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+        double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
+        if(!(len > 0)) continue;
+        for(double& y : u) y /= len;
+        const double limit = 3 * piece_radius[c];
+        double acc[3] = {0, 0, 0}, total = 0;
+        auto section = [&](Index p) {
+          for(Index i = begin[p]; i < begin[p + 1]; ++i)
+          {
+            const Index t = faces[i];
+            if(stamp[t] == c) continue;
+            stamp[t] = c;
+            const auto& f = g_.triangles[t];
+            double h[3];
+            for(int j = 0; j < 3; ++j)
+            {
+              const double* q = g_.point(f[j]);
+              h[j] = (q[0] - x[0]) * u[0] + (q[1] - x[1]) * u[1] + (q[2] - x[2]) * u[2];
+            }
+            double ends[2][3];
+            int m = 0;
+            for(int j = 0; j < 3 && m < 2; ++j)
+            {
+              const int k = (j + 1) % 3;
+              if((h[j] < 0) == (h[k] < 0)) continue;
+              const double s = h[j] / (h[j] - h[k]);
+              for(int d = 0; d < 3; ++d) ends[m][d] = g_.point(f[j])[d] + s * (g_.point(f[k])[d] - g_.point(f[j])[d]);
+              ++m;
+            }
+            if(m < 2) continue;
+            const double mid[3] = {0.5 * (ends[0][0] + ends[1][0]), 0.5 * (ends[0][1] + ends[1][1]),
+                                   0.5 * (ends[0][2] + ends[1][2])};
+            if(!(length_between(mid, x) < limit)) continue;
+            const double l = length_between(ends[0], ends[1]);
+            for(int d = 0; d < 3; ++d) acc[d] += l * mid[d];
+            total += l;
+          }
+        };
+        section(c);
+        for(const Index* p = adj_begin(c); p != adj_end(c); ++p) section(*p);
+        if(!(total > 0)) continue;
+        const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
+        if(inside_(y))
+          for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = y[d];
+      }
+      out.xyz.swap(moved);
+      std::fill(stamp.begin(), stamp.end(), no_index);
+    }
+  }
+
+  double depth(const double* p) const
+  {
+    double q[3];
+    closest_(p, q);
+    return length_between(p, q);
+  }
+
+  /// Where tubes meet, the centre of the largest ball inside the shape is
+  /// the junction: a junction node climbs the distance to the surface,
+  /// stepping away from its closest surface point, from the centroid of its
+  /// level curve, as long as it gets deeper (and stays inside).
+  void climb_to_medial_point(Index c, Refined_skeleton& out) const
+  {
+    double* x = &out.xyz[3 * std::size_t(c)];
+    if(!inside_(x)) return;
+    double q[3];
+    closest_(x, q);
+    double d = length_between(x, q);
+    double step = 0.25 * d;
+    for(int it = 0; it < 60 && step > 1e-3 * d; ++it)
+    {
+      double y[3];
+      for(int j = 0; j < 3; ++j) y[j] = x[j] + step * (x[j] - q[j]) / d;
+      double qy[3];
+      closest_(y, qy);
+      const double dy = length_between(y, qy);
+      if(dy > d && inside_(y))
+      {
+        for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
+        d = dy;
+      }
+      else step *= 0.5;
+    }
+  }
+
+  static double length_between(const double* p, const double* q)
+  {
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  }
+
+  const Surface_graph& g_;
+  const Input_topology& topo_;
+  std::function<bool(const double*)> inside_;
+  std::function<void(const double*, double*)> closest_;
+  double spacing_ = 1, mean_edge_ = 1;
+  static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
+  std::vector<Index> roots_;
+  std::vector<double> radius_, value_, ring_radius_, local_edge_;
+  std::vector<long> band_;
+  std::vector<char> round_;  // per thin band piece: a round ring
+  std::vector<Index> label_;
+  std::size_t k_ = 0;
+  std::vector<Index> adj_begin_, adj_;
+};
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif
