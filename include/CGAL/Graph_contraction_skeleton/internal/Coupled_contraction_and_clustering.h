@@ -211,8 +211,9 @@ public:
   /// Algorithm 1, line 7 (Level_set_slicing.h): once converged, the surface
   /// is sliced into rings one local radius long, each a node. The slicing
   /// is kept only if it has the topology the certificate established (per
-  /// component, cycle rank = genus); else it is tried with bands twice and
-  /// four times as many edges wide, and else the converged graph is output.
+  /// component, cycle rank = genus); else it is tried from the extreme vertex
+  /// instead of the source ring, then both with bands twice and four times
+  /// as many edges wide, and else the converged graph is output.
   /// Returns the number of refined nodes that had to be moved inside.
   std::size_t refine()
   {
@@ -222,10 +223,11 @@ public:
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
                               [&depth](const double* p, double* q) { depth.closest_point(p, q); });
     bool ok = false;
-    for(double edges_per_band : {1.5, 3., 6.})
+    for(int attempt = 0; attempt < 6 && !ok; ++attempt)
     {
-      refined_ = slicing.slice(settings_.node_spacing, edges_per_band);
-      if((ok = has_input_topology(refined_))) break;
+      const double edges_per_band[3] = {1.5, 3., 6.};
+      refined_ = slicing.slice(settings_.node_spacing, edges_per_band[attempt / 2], attempt % 2 == 1);
+      ok = has_input_topology(refined_);
     }
     if(!ok) return 0;
     std::vector<char> closed(refined_.number_of_nodes(), 1);

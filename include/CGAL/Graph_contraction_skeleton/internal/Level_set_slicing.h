@@ -100,16 +100,21 @@ public:
       for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { edge += length(v, *p); ++count; }
       local_edge_[v] = count ? edge / double(count) : mean_edge_;
     }
+    point_roots_ = roots_;
     choose_source_rings();
+    ring_roots_ = roots_;
   }
 
   /// Steps 3 to 5 with bands `spacing` local radii wide, and at least
   /// `edges_per_band` edges wide: narrower, a band's vertices fall apart
   /// into scattered pieces (a ring of pieces around a tube, a spurious
   /// cycle), so on a coarse part of the mesh the spacing grows.
-  Refined_skeleton slice(double spacing, double edges_per_band)
+  /// `from_tip`: from the extreme vertices instead of the source rings (a
+  /// second try where the rings fail).
+  Refined_skeleton slice(double spacing, double edges_per_band, bool from_tip = false)
   {
-    if(roots_.empty()) prepare();
+    if(ring_roots_.empty()) prepare();
+    roots_ = from_tip ? point_roots_ : ring_roots_;
     spacing_ = spacing;
     const std::size_t n = g_.number_of_vertices();
     radius_.resize(n);
@@ -720,7 +725,7 @@ private:
   std::function<void(const double*, double*)> closest_;
   double spacing_ = 1, mean_edge_ = 1;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
-  std::vector<Index> roots_;
+  std::vector<Index> roots_, point_roots_, ring_roots_;
   std::vector<double> radius_, value_, ring_radius_, local_edge_;
   std::vector<long> band_;
   std::vector<char> round_;  // per thin band piece: a round ring
