@@ -12,3 +12,15 @@ include(CGAL_Eigen3_support)
 add_executable(benchmark_vs_mcf benchmark_vs_mcf.cpp)
 target_link_libraries(benchmark_vs_mcf PRIVATE CGAL::Graph_contraction_skeleton CGAL::Eigen3_support)
 target_compile_definitions(benchmark_vs_mcf PRIVATE GCS_CGAL_MESHES="${GCS_CGAL_MESHES}")
+
+# Quality benchmark: both methods through the evaluation module, on the
+# generated shapes with ground truth (test/generated_shapes.h), CGAL's sample
+# meshes, the meshes of ../shared/data/meshes when present, and noisy and
+# remeshed copies.
+#
+#   quality_vs_mcf [--quick] [--no-mcf] [--shared DIR] [--output FILE] [--only NAME_SUBSTRING]
+add_executable(quality_vs_mcf quality_vs_mcf.cpp)
+target_link_libraries(quality_vs_mcf PRIVATE CGAL::Graph_contraction_skeleton CGAL::Eigen3_support)
+target_include_directories(quality_vs_mcf PRIVATE ${PROJECT_SOURCE_DIR}/test)
+target_compile_definitions(quality_vs_mcf PRIVATE GCS_CGAL_MESHES="${GCS_CGAL_MESHES}"
+                           GCS_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
