@@ -204,6 +204,29 @@ BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw)
   BOOST_CHECK_THROW(S(m, np::initial_seed_count(0.)), gcs::Invalid_input);
   BOOST_CHECK_THROW(S(m, np::eccentricity_weight(-1.)), gcs::Invalid_input);
   BOOST_CHECK_THROW(S(m, np::maximum_number_of_iterations(0u)), gcs::Invalid_input);
+  BOOST_CHECK_THROW(S(m, np::node_spacing(-1.)), gcs::Invalid_input);
+  BOOST_CHECK_THROW(S(m, np::node_spacing(std::numeric_limits<double>::infinity())), gcs::Invalid_input);
+}
+
+// node_spacing(0) outputs the converged graph, whose nodes are the clusters
+// the step API shows; the default refines it into more nodes with the same
+// topology, and a finer spacing gives more nodes still.
+BOOST_AUTO_TEST_CASE(node_spacing_refines_the_converged_graph)
+{
+  Mesh m = read_cgal_mesh<Mesh>("knot1.off");
+  using S = CGAL::Graph_contraction_skeletonization<Mesh>;
+  std::size_t nodes[3] = {0, 0, 0};
+  const double spacing[3] = {0., 1., 0.5};
+  for(int i = 0; i < 3; ++i)
+  {
+    S::Skeleton s;
+    auto r = run_and_check_mapping(m, s, np::node_spacing(spacing[i]));
+    BOOST_TEST(r.topology_verified);
+    BOOST_TEST(gcs_test::cycle_rank(s) == 1);
+    nodes[i] = boost::num_vertices(s);
+  }
+  BOOST_TEST(nodes[0] < nodes[1]);
+  BOOST_TEST(nodes[1] < nodes[2]);
 }
 
 // The step-by-step API: the graph shrinks, clusters and nodes agree, and

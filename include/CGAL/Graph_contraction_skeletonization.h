@@ -115,6 +115,11 @@ public:
       \cgalParamDescription{bound on the outer iterations of `run()`}
       \cgalParamDefault{100}
     \cgalParamNEnd
+    \cgalParamNBegin{node_spacing}
+      \cgalParamDescription{spacing of the refined skeleton's nodes along tubes, in local radii; 0 skips the refinement and keeps one node per converged cluster}
+      \cgalParamType{double, at least 0}
+      \cgalParamDefault{1}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{a callable `bool(const Graph_contraction_skeleton::Progress&)` called after
                             each iteration of `run()`; returning `false` stops it cleanly}

@@ -41,7 +41,7 @@ and the same input and `random_seed` give the same skeleton.
 \param vertex_to_node receives the skeleton node of every mesh vertex
 \param np the named parameters of `Graph_contraction_skeletonization`'s constructor:
        `vertex_point_map`, `random_seed`, `initial_seed_count`, `reduction_ratio`,
-       `eccentricity_weight`, `maximum_number_of_iterations`, `callback`, `verbose`
+       `eccentricity_weight`, `maximum_number_of_iterations`, `node_spacing`, `callback`, `verbose`
 
 \returns a report of the run: convergence, topology per component, whether all nodes
          are inside, and a message when anything fell short.
