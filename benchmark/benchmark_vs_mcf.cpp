@@ -33,6 +33,8 @@
 #include <boost/graph/connected_components.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include "benchmark_common.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -407,31 +409,8 @@ void fill_method_cells(Row& row, const Method_result& result, bool inside_known,
   }
 }
 
-// A one-line description of this machine: its hardware threads and, on Linux, the CPU model.
-std::string machine_description()
-{
-  std::ostringstream out;
-  out << std::thread::hardware_concurrency() << " hardware threads";
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  std::string line;
-  while(std::getline(cpuinfo, line))
-    if(line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
-    {
-      std::string model = line.substr(line.find(':') + 1);
-      model.erase(0, model.find_first_not_of(' '));
-      out << " (" << model << ")";
-      break;
-    }
-  return out.str();
-}
-
-std::string current_date()
-{
-  const std::time_t now = std::time(nullptr);
-  std::ostringstream out;
-  out << std::put_time(std::localtime(&now), "%Y-%m-%d %H:%M:%S %Z");
-  return out.str();
-}
+using gcs_benchmark::current_date;
+using gcs_benchmark::machine_description;
 
 // ---------------------------------------------------------------------------
 // One mesh

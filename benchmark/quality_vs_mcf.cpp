@@ -45,6 +45,8 @@
 
 #include "generated_shapes.h"
 
+#include "benchmark_common.h"
+
 #include <algorithm>
 #include <array>
 #include <chrono>
@@ -774,29 +776,8 @@ std::vector<Row> rows_of(const Case_result& c)
   return rows;
 }
 
-std::string machine_description()
-{
-  std::ostringstream out;
-  out << std::thread::hardware_concurrency() << " hardware threads";
-  std::ifstream cpuinfo("/proc/cpuinfo");
-  for(std::string line; std::getline(cpuinfo, line);)
-    if(line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos)
-    {
-      std::string model = line.substr(line.find(':') + 1);
-      model.erase(0, model.find_first_not_of(' '));
-      out << " (" << model << ")";
-      break;
-    }
-  return out.str();
-}
-
-std::string current_date()
-{
-  const std::time_t now = std::time(nullptr);
-  std::ostringstream out;
-  out << std::put_time(std::gmtime(&now), "%Y-%m-%d %H:%M:%S UTC");
-  return out.str();
-}
+using gcs_benchmark::current_date;
+using gcs_benchmark::machine_description;
 
 // ---------------------------------------------------------------------------
 // The summary against the targets

@@ -1120,20 +1120,26 @@ inline Shape genus5() {
 // Genus 0, leaves = arms. Ground truth: one polyline per arm, from the
 // centre to the arm's end.
 // ---------------------------------------------------------------------------
-inline Shape tube_junction(int arms) {
+// Arms in well-spread directions around the origin, for 3..6 arms
+// (3: planar at 120 deg, 4: tetrahedron, 5: triangular bipyramid,
+// 6: octahedron), and the star network of straight tubes along them: arm i
+// from the origin to length[i] along its direction, radius radius[i].
+namespace internal {
+inline std::vector<K::Vector_3> junction_directions(int arms) {
+  using V = K::Vector_3;
+  const double s3 = std::sqrt(3.0) / 2;
+  switch (arms) {
+    case 3: return {V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0)};
+    case 4: return {V(1, 1, 1), V(1, -1, -1), V(-1, 1, -1), V(-1, -1, 1)};
+    case 5: return {V(0, 0, 1), V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0), V(0, 0, -1)};
+    default: return {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1), V(-1, 0, 0), V(0, -1, 0), V(0, 0, -1)};
+  }
+}
+
+inline Shape star_of_tubes(int arms, const double* length, const double* radius, double cell) {
   using P = K::Point_3;
   using V = K::Vector_3;
-  if (arms < 3 || arms > 6) throw std::invalid_argument("gcs_test::tube_junction: arms must be in 3..6");
-  const double s3 = std::sqrt(3.0) / 2;
-  std::vector<V> dirs;
-  switch (arms) {
-    case 3: dirs = {V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0)}; break;
-    case 4: dirs = {V(1, 1, 1), V(1, -1, -1), V(-1, 1, -1), V(-1, -1, 1)}; break;
-    case 5: dirs = {V(0, 0, 1), V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0), V(0, 0, -1)}; break;
-    default: dirs = {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1), V(-1, 0, 0), V(0, -1, 0), V(0, 0, -1)}; break;
-  }
-  const double length[6] = {3.0, 1.2, 2.1, 1.0, 2.6, 1.6};
-  const double radius[6] = {0.3, 0.25, 0.5, 0.4, 0.35, 0.45};
+  const std::vector<V> dirs = junction_directions(arms);
   std::vector<P> nodes = {P(0, 0, 0)};
   std::vector<std::pair<int, int>> edges;
   std::vector<double> radii;
@@ -1143,7 +1149,15 @@ inline Shape tube_junction(int arms) {
     edges.push_back({0, i + 1});
     radii.push_back(radius[i]);
   }
-  Shape sh = tube_network(nodes, edges, radii, 0.075);
+  return tube_network(nodes, edges, radii, cell);
+}
+}  // namespace internal
+
+inline Shape tube_junction(int arms) {
+  if (arms < 3 || arms > 6) throw std::invalid_argument("gcs_test::tube_junction: arms must be in 3..6");
+  const double length[6] = {3.0, 1.2, 2.1, 1.0, 2.6, 1.6};
+  const double radius[6] = {0.3, 0.25, 0.5, 0.4, 0.35, 0.45};
+  Shape sh = internal::star_of_tubes(arms, length, radius, 0.075);
   sh.name = "tube_junction_" + std::to_string(arms);
   return sh;
 }
@@ -1224,29 +1238,10 @@ inline Shape tapered_curved_tube() {
 // Throws std::invalid_argument unless 3 <= arms <= 6.
 // ---------------------------------------------------------------------------
 inline Shape uneven_junction(int arms) {
-  using P = K::Point_3;
-  using V = K::Vector_3;
   if (arms < 3 || arms > 6) throw std::invalid_argument("gcs_test::uneven_junction: arms must be in 3..6");
-  const double s3 = std::sqrt(3.0) / 2;
-  std::vector<V> dirs;
-  switch (arms) {
-    case 3: dirs = {V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0)}; break;
-    case 4: dirs = {V(1, 1, 1), V(1, -1, -1), V(-1, 1, -1), V(-1, -1, 1)}; break;
-    case 5: dirs = {V(0, 0, 1), V(1, 0, 0), V(-0.5, s3, 0), V(-0.5, -s3, 0), V(0, 0, -1)}; break;
-    default: dirs = {V(1, 0, 0), V(0, 1, 0), V(0, 0, 1), V(-1, 0, 0), V(0, -1, 0), V(0, 0, -1)}; break;
-  }
   const double radius[6] = {0.6, 0.12, 0.2, 0.35, 0.15, 0.45};
   const double length[6] = {2.8, 2.4, radius[0] + radius[2], 1.4, 3.2, 1.1};
-  std::vector<P> nodes = {P(0, 0, 0)};
-  std::vector<std::pair<int, int>> edges;
-  std::vector<double> radii;
-  for (int i = 0; i < arms; ++i) {
-    const V d = dirs[i] / std::sqrt(dirs[i].squared_length());
-    nodes.push_back(P(0, 0, 0) + length[i] * d);
-    edges.push_back({0, i + 1});
-    radii.push_back(radius[i]);
-  }
-  Shape sh = tube_network(nodes, edges, radii, 0.04);
+  Shape sh = internal::star_of_tubes(arms, length, radius, 0.04);
   sh.name = "uneven_junction_" + std::to_string(arms);
   return sh;
 }
