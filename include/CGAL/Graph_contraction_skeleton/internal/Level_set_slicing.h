@@ -343,7 +343,8 @@ private:
   /// rings of a cap near its tip count with the radius of the tube they end.
   /// Only rings (pieces with two neighbours) pass radii on; a piece where
   /// the rings split or merge (a junction, whose RMS radius spans its arms)
-  /// takes the smallest radius of its neighbours.
+  /// takes at most the median radius of its neighbours (the smallest made
+  /// the bands at junctions so narrow that they fell apart).
   std::vector<double> thickness(const std::vector<double>& ring_radius, double thin)
   {
     adjacency();
@@ -376,7 +377,10 @@ private:
     {
       if(degree(q) <= 2) continue;
       double r = std::numeric_limits<double>::infinity();
-      for(const Index* b = adj_begin(q); b != adj_end(q); ++b) r = std::min(r, out[*b]);
+      std::vector<double> around;
+      for(const Index* b = adj_begin(q); b != adj_end(q); ++b) around.push_back(out[*b]);
+      std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
+      r = around[around.size() / 2];
       out[q] = std::min(out[q], r);
     }
     return out;
