@@ -1,31 +1,36 @@
 // Copyright (c) 2026 The Graph_contraction_skeleton authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// Algorithm 1, line 7, refinement by rings grown from a tip. The paper grows
-// new ring clusters one vertex ring at a time from cluster boundaries; the
-// converged clusters' boundaries, though, are wherever the Lloyd moves left
-// them (long oblique curves, strips along a tube), and rings grown from them
-// inherit that. So the rings are grown from a tip of the shape instead, and
-// measured in local radii:
+// Algorithm 1, line 7, refinement by rings grown from a ring of the shape.
+// The paper grows new ring clusters one vertex ring at a time from cluster
+// boundaries; the converged clusters' boundaries, though, are wherever the
+// Lloyd moves left them (long oblique curves, strips along a tube), and
+// rings grown from them inherit that. So the rings are grown from a ring of
+// the shape itself, and measured in local radii:
 //
 //  1. per component, the root is the vertex farthest (on the surface) from
-//     an arbitrary one: the end of a longest part;
-//  2. a first distance from the root, cut into thin bands, gives the local
-//     radius r(v) of every vertex (the RMS radius of its band's ring);
-//  3. a second distance from the root, with edges weighted by 1 / r, is cut
-//     into bands `spacing` wide: every connected piece of a band is a ring
-//     one local radius long (or a cap, or a junction) and becomes a node;
-//     nodes whose pieces share a mesh edge are joined;
-//  4. ends shorter than one local radius (bumps) join their neighbour;
-//  5. a node sits at the centroid of the level curve through the middle of
-//     its piece (the centre of a cross-section); an end node at the level
-//     1.5 local radii from its tip (a round cap's centre); a junction where
-//     the axes of its arms meet.
+//     an arbitrary one: the end of a longest part (prepare());
+//  2. a first distance from the root, cut into thin bands, gives rings and
+//     the local radius of every vertex: its ring's RMS radius, at most twice
+//     the depth of the ring's centre, carried along tubes into their caps;
+//  3. a second distance, from the middle ring of the longest chain of rings
+//     (or from the root: slice(..., from_tip)), with edges weighted by one
+//     over the local radius and smoothed, is cut into bands `spacing` wide
+//     and at least `edges_per_band` edges wide; every connected piece of a
+//     band is a node (a ring, a cap or a junction); pieces meeting at a
+//     point are joined; a short arm's tip inside its junction's band becomes
+//     a piece of its own;
+//  4. bumps, ends shorter than a cap, patches whose base runs along the
+//     surface, and tongues where two fronts met join their neighbour;
+//  5. a ring's node is the centroid of the plane section orthogonal to the
+//     local axis; an end's node the centroid of the level curve a quarter
+//     circle (pi/2 local radii) below its tip, a round cap's centre; a
+//     junction's node climbs the distance to the surface to the deepest
+//     point it reaches.
 //
-// The pieces are a clustering of the surface like the converged one, and the
-// caller checks them with the same certificate (cycle rank = genus); when it
-// fails (a handle thinner than a band), the caller falls back on the
-// converged clustering.
+// The pieces are a clustering of the surface like the converged one; the
+// caller checks the result (per component, cycle rank = genus) and tries
+// other sources and band widths, or falls back on the converged graph.
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
@@ -73,9 +78,6 @@ public:
     mean_edge_ = g_.edge_ends.empty() ? 1. : sum / double(g_.edge_ends.size());
   }
 
-  /// The pieces as a clustering (valid after run()).
-  const std::vector<Index>& labels() const { return label_; }
-  std::size_t number_of_pieces() const { return k_; }
 
   /// Steps 1 and 2: the roots and the local radius (once).
   void prepare()
