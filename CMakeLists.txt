@@ -40,6 +40,22 @@ target_include_directories(Graph_contraction_skeleton INTERFACE
 target_link_libraries(Graph_contraction_skeleton INTERFACE CGAL::CGAL)
 target_compile_features(Graph_contraction_skeleton INTERFACE cxx_std_17)
 
+# TBB runs the parallel parts (CGAL::Parallel_tag, the default
+# CGAL::Parallel_if_available_tag); without it everything runs sequentially,
+# with the same results.
+option(GCS_WITH_TBB "Link with TBB (libtbb-dev) for the parallel parts" ON)
+set(GCS_HAS_TBB OFF)
+if(GCS_WITH_TBB)
+  find_package(TBB QUIET)
+  include(CGAL_TBB_support)
+  if(TARGET CGAL::TBB_support)
+    target_link_libraries(Graph_contraction_skeleton INTERFACE CGAL::TBB_support)
+    set(GCS_HAS_TBB ON)
+  else()
+    message(STATUS "TBB not found: the skeletonization runs sequentially")
+  endif()
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -20,6 +20,11 @@
 #include <CGAL/extract_graph_contraction_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -37,12 +42,28 @@ struct Result
   gcs::Skeletonization_report report;
 };
 
+template <class ConcurrencyTag = CGAL::Parallel_if_available_tag>
 Result skeletonize(Mesh& mesh, unsigned seed = 0)
 {
   Result r;
   r.node = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:test_node", 0).first;
-  r.report = CGAL::extract_graph_contraction_skeleton(mesh, r.skeleton, r.node, gcs::parameters::random_seed(seed));
+  r.report = CGAL::extract_graph_contraction_skeleton<ConcurrencyTag>(mesh, r.skeleton, r.node,
+                                                                      gcs::parameters::random_seed(seed));
   return r;
+}
+
+// Whether two results are the same skeleton and map, to the last bit.
+bool identical(const Mesh& mesh, const Result& a, const Result& b)
+{
+  if(boost::num_vertices(a.skeleton) != boost::num_vertices(b.skeleton)) return false;
+  if(boost::num_edges(a.skeleton) != boost::num_edges(b.skeleton)) return false;
+  for(auto n : CGAL::make_range(vertices(a.skeleton)))
+    if(a.skeleton[n].point != b.skeleton[n].point || a.skeleton[n].vertices != b.skeleton[n].vertices) return false;
+  for(auto e : CGAL::make_range(edges(a.skeleton)))
+    if(!boost::edge(source(e, a.skeleton), target(e, a.skeleton), b.skeleton).second) return false;
+  for(Mesh::Vertex_index v : mesh.vertices())
+    if(a.node[v] != b.node[v]) return false;
+  return true;
 }
 
 Mesh read_cgal_mesh(const std::string& name) { return gcs_test::read_cgal_mesh<Mesh>(name); }
@@ -226,6 +247,57 @@ BOOST_AUTO_TEST_CASE(same_seed_same_skeleton)
   // Another seed is allowed to differ but must be just as valid.
   Result rc = skeletonize(a, 6);
   BOOST_TEST(gcs_test::cycle_rank(rc.skeleton) == 3);
+}
+
+// Sequential, and parallel on 1, 2 and 4 threads: the identical skeleton
+// and map (the parallel parts only split independent work).
+BOOST_AUTO_TEST_CASE(same_result_whatever_the_threads)
+{
+  for(const char* name : {"elephant.off", "armadillo.off"})
+  {
+    BOOST_TEST_CONTEXT(name)
+    {
+      Mesh m = read_cgal_mesh(name);
+      const Result sequential = skeletonize<CGAL::Sequential_tag>(m);
+      BOOST_TEST(sequential.report.topology_verified);
+#ifdef CGAL_LINKED_WITH_TBB
+      for(int threads : {1, 2, 4})
+      {
+        tbb::global_control limit(tbb::global_control::max_allowed_parallelism, std::size_t(threads));
+        Mesh copy = m;
+        const Result parallel = skeletonize<CGAL::Parallel_tag>(copy);
+        BOOST_TEST(identical(m, sequential, parallel), threads << " threads");
+      }
+#else
+      BOOST_TEST_MESSAGE("built without TBB: only the sequential path exists");
+#endif
+    }
+  }
+}
+
+// The report's time breakdown: disjoint non-negative parts that add up to
+// the total, which is about the wall time of the call.
+BOOST_AUTO_TEST_CASE(time_breakdown_adds_up)
+{
+  Mesh m = read_cgal_mesh("elephant.off");
+  const auto start = std::chrono::steady_clock::now();
+  const Result r = skeletonize(m);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const gcs::Time_breakdown& t = r.report.time;
+  const double parts[] = {t.initialisation,     t.seed_selection, t.graph_contraction,    t.surface_clustering,
+                          t.eccentricity,       t.graph_rebuild,  t.topology_certificate, t.refinement};
+  double sum = 0;
+  for(double p : parts)
+  {
+    BOOST_TEST(p >= 0);
+    sum += p;
+  }
+  BOOST_TEST(t.initialisation > 0);
+  BOOST_TEST(t.surface_clustering > 0);
+  BOOST_TEST(t.eccentricity > 0);
+  BOOST_TEST(std::abs(sum - t.total) <= 1e-9 * t.total);
+  BOOST_TEST(t.total <= wall);
+  BOOST_TEST(t.total >= 0.8 * wall, "total " << t.total << " s of a " << wall << " s call");
 }
 
 // Scaled by 1000 and rotated: the same skeleton, transformed. The result is

@@ -29,6 +29,12 @@
 #include <boost/graph/connected_components.hpp>
 #include <boost/property_map/property_map.hpp>
 
+#include <sys/resource.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -38,6 +44,7 @@
 #include <iomanip>
 #include <iostream>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -59,7 +66,7 @@ const char* const usage_text =
   "usage: skeletonize INPUT [-o PREFIX] [--method gcs|mcf] [--json] [--evaluate]\n"
   "                   [--ground-truth FILE] [--quiet] [--seed N]\n"
   "                   [--initial-seeds N] [--reduction-ratio R] [--eccentricity-weight W]\n"
-  "                   [--max-iterations N] [--node-spacing S]\n"
+  "                   [--max-iterations N] [--node-spacing S] [--threads N]\n"
   "\n"
   "Extracts the curve skeleton of the mesh INPUT (.off, .obj, .ply, .stl) and writes:\n"
   "  PREFIX.skeleton.obj   'v x y z' per node, 'l i j' per edge (1-based)\n"
@@ -88,6 +95,8 @@ const char* const usage_text =
   "  --max-iterations N        outer iterations at most (default 100)\n"
   "  --node-spacing S          refined nodes every S local radii along tubes, >= 0; 0: the\n"
   "                            converged graph, about one node per part (default 1)\n"
+  "  --threads N               at most N threads (default: all; 1: sequential); the result\n"
+  "                            is the same whatever N\n"
   "  -h, --help                this text\n"
   "\n"
   "Without --json, --evaluate and --ground-truth print their main figures on stderr.\n"
@@ -106,6 +115,7 @@ struct Options
   double initial_seeds = 200, reduction_ratio = 0.7, eccentricity_weight = 1;
   unsigned max_iterations = 100;
   double node_spacing = 1;
+  unsigned threads = 0;  // 0: as many as TBB likes
   std::vector<std::string> gcs_only_given;  // the gcs-only options on the command line
 };
 
@@ -162,6 +172,12 @@ Options parse(int argc, char** argv)
     else if(a == "--eccentricity-weight") { gcs_only(); o.eccentricity_weight = parse_number(a, value()); }
     else if(a == "--max-iterations") { gcs_only(); o.max_iterations = parse_count(a, value()); }
     else if(a == "--node-spacing") { gcs_only(); o.node_spacing = parse_number(a, value()); }
+    else if(a == "--threads")
+    {
+      gcs_only();
+      o.threads = parse_count(a, value());
+      if(o.threads == 0) fail("--threads must be at least 1", true);
+    }
     else if(!a.empty() && a[0] == '-') fail("unknown option " + a, true);
     else if(o.input.empty()) o.input = a;
     else fail("more than one input file given ('" + o.input + "', '" + a + "')", true);
@@ -251,6 +267,7 @@ struct Run
   bool converged = false, topology_verified = false, nodes_inside = false;
   bool has_gcs_counts = false;  // repairs and retries exist (gcs only)
   unsigned repairs = 0, retries = 0;
+  gcs::Time_breakdown time;  // gcs only
   std::vector<gcs::Component_topology> components;
   std::string message;
 };
@@ -285,10 +302,15 @@ Run run_gcs(Mesh& mesh, const Options& opt)
     return true;
   };
   gcs::Skeletonization_report report;
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if(opt.threads > 0)
+    thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, opt.threads));
+#endif
   try
   {
     namespace np = gcs::parameters;
-    report = CGAL::extract_graph_contraction_skeleton(
+    report = CGAL::extract_graph_contraction_skeleton<CGAL::Parallel_if_available_tag>(
       mesh, run.skeleton, node,
       np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
                   np::eccentricity_weight(opt.eccentricity_weight),
@@ -309,6 +331,7 @@ Run run_gcs(Mesh& mesh, const Options& opt)
   run.has_gcs_counts = true;
   run.repairs = report.repairs;
   run.retries = report.retries;
+  run.time = report.time;
   run.components = report.components;
   run.message = report.message;
   return run;
@@ -532,6 +555,25 @@ std::string json_number(double x)
 
 const char* json_bool(bool b) { return b ? "true" : "false"; }
 
+std::string time_json(const gcs::Time_breakdown& t)
+{
+  std::ostringstream j;
+  j << std::setprecision(6) << "{\"initialisation\": " << t.initialisation << ", \"seed_selection\": " << t.seed_selection
+    << ", \"graph_contraction\": " << t.graph_contraction << ", \"surface_clustering\": " << t.surface_clustering
+    << ", \"eccentricity\": " << t.eccentricity << ", \"graph_rebuild\": " << t.graph_rebuild
+    << ", \"topology_certificate\": " << t.topology_certificate << ", \"refinement\": " << t.refinement
+    << ", \"total\": " << t.total << "}";
+  return j.str();
+}
+
+// The peak resident memory of this process so far, in MiB.
+double peak_memory_mib()
+{
+  rusage usage;
+  if(getrusage(RUSAGE_SELF, &usage) != 0) return std::numeric_limits<double>::quiet_NaN();
+  return double(usage.ru_maxrss) / 1024.;  // kilobytes on Linux
+}
+
 std::string evaluation_json(const gcs::Skeleton_evaluation& e)
 {
   std::ostringstream j;
@@ -636,6 +678,8 @@ int main(int argc, char** argv)
     for(std::size_t c = 0; c < run.components.size(); ++c)
       j << (c ? ", " : "") << run.components[c].cycle_rank;
     j << "], \"message\": " << json_string(run.message);
+    j << ", \"time\": " << (run.has_gcs_counts ? time_json(run.time) : std::string("null"))
+      << ", \"peak_memory_mib\": " << json_number(peak_memory_mib());
     if(opt.evaluate) j << ", \"evaluation\": " << evaluation_json(evaluation);
     if(!truth.empty()) j << ", \"ground_truth\": " << ground_truth_json(opt.ground_truth, truth.size(), truth_evaluation);
     j << ", \"outputs\": {\"skeleton\": " << json_string(obj) << ", \"map\": " << json_string(map)

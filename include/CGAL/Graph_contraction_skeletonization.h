@@ -13,6 +13,7 @@
 
 #include <CGAL/Default.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/tags.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/named_params_helper.h>
@@ -22,6 +23,7 @@
 #include <boost/graph/graph_traits.hpp>
 
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <memory>
@@ -58,12 +60,21 @@ below describe it, and the clusters are its slices.
 \tparam Traits a model of `Kernel`; default: the kernel of the vertex point map's points
 \tparam VertexPointMap a readable property map from vertices to points; default:
         the internal `vertex_point` map
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+        `CGAL::Parallel_if_available_tag` (the default: parallel when CGAL is linked with TBB).
+        The skeleton and the map do not depend on it, nor on the number of threads.
 
 \pre The mesh is manifold and consistently oriented (checked: `Graph_contraction_skeleton::Invalid_input`).
 */
-template <class TriangleMesh, class Traits_ = Default, class VertexPointMap_ = Default>
+template <class TriangleMesh, class Traits_ = Default, class VertexPointMap_ = Default,
+          class ConcurrencyTag = Parallel_if_available_tag>
 class Graph_contraction_skeletonization
 {
+#ifndef CGAL_LINKED_WITH_TBB
+  static_assert(!std::is_convertible<ConcurrencyTag, Parallel_tag>::value,
+                "Parallel_tag is enabled but TBB is unavailable.");
+#endif
+
 public:
   /// \name Types
   /// @{
@@ -153,12 +164,16 @@ public:
       unsigned(choose_parameter(get_parameter(np, gnp::maximum_number_of_iterations_t()), 100u));
     settings_.node_spacing = double(choose_parameter(get_parameter(np, gnp::node_spacing_t()), 1.));
     settings_.random_seed = unsigned(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
+    settings_.parallel = std::is_convertible<ConcurrencyTag, Parallel_tag>::value;
     verbose_ = choose_parameter(get_parameter(np, internal_np::verbose), false);
     set_callback(np, get_parameter(np, internal_np::callback));
     check_settings();
 
+    const auto start = std::chrono::steady_clock::now();
     read_mesh(vpm);
+    const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     core_.reset(new Core(surface_, topology_, settings_));
+    core_->add_initialisation_time(reading);
     core_->set_callback([this](const Progress& p) {
       if(verbose_)
         std::cerr << "graph contraction: iteration " << p.iteration << ", " << p.nodes << " nodes, "
@@ -193,11 +208,12 @@ public:
   }
 
   /// The report on the current state: convergence, topology per component,
-  /// insideness of the nodes.
+  /// insideness of the nodes, and where the time went so far.
   Report report() const
   {
     Report r;
     core_->evaluate(r);
+    r.time = core_->time_breakdown();
     return r;
   }
 

@@ -29,6 +29,9 @@ maps to exactly one node, every node's cluster is non-empty and connected on
 the surface, `skeleton[i].vertices` lists exactly the vertices mapped to `i`,
 and the same input and `random_seed` give the same skeleton.
 
+\tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+        `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it
+        nor on the number of threads
 \tparam TriangleMesh a model of `FaceListGraph`
 \tparam Skeleton `Graph_contraction_skeletonization<TriangleMesh>::Skeleton`, or any
         `boost::adjacency_list<vecS, vecS, undirectedS, B>` whose bundle `B` has `point` and
@@ -48,15 +51,15 @@ and the same input and `random_seed` give the same skeleton.
 \throws Graph_contraction_skeleton::Invalid_input on invalid input (see the class).
 An empty mesh gives an empty skeleton.
 */
-template <class TriangleMesh, class Skeleton, class VertexToNodeMap,
-          class NamedParameters = parameters::Default_named_parameters>
+template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class Skeleton,
+          class VertexToNodeMap, class NamedParameters = parameters::Default_named_parameters>
 Graph_contraction_skeleton::Skeletonization_report
 extract_graph_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton, VertexToNodeMap vertex_to_node,
                                    const NamedParameters& np = parameters::default_values())
 {
   using VPM = typename GetVertexPointMap<TriangleMesh, NamedParameters>::const_type;
   using Traits = typename GetGeomTraits<TriangleMesh, NamedParameters>::type;
-  Graph_contraction_skeletonization<TriangleMesh, Traits, VPM> skeletonizer(tmesh, np);
+  Graph_contraction_skeletonization<TriangleMesh, Traits, VPM, ConcurrencyTag> skeletonizer(tmesh, np);
   Graph_contraction_skeleton::Skeletonization_report report = skeletonizer.run();
   skeletonizer.convert_to_skeleton(skeleton);
   skeletonizer.fill_vertex_to_node_map(vertex_to_node);
@@ -65,14 +68,15 @@ extract_graph_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton
 
 /// \ingroup PkgGraphContractionSkeletonRef
 /// The same without the vertex-to-node map.
-template <class TriangleMesh, class Skeleton, class T, class Tag, class Base>
+template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class Skeleton, class T, class Tag,
+          class Base>
 Graph_contraction_skeleton::Skeletonization_report
 extract_graph_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton,
                                    const Named_function_parameters<T, Tag, Base>& np)
 {
   using VPM = typename GetVertexPointMap<TriangleMesh, Named_function_parameters<T, Tag, Base> >::const_type;
   using Traits = typename GetGeomTraits<TriangleMesh, Named_function_parameters<T, Tag, Base> >::type;
-  Graph_contraction_skeletonization<TriangleMesh, Traits, VPM> skeletonizer(tmesh, np);
+  Graph_contraction_skeletonization<TriangleMesh, Traits, VPM, ConcurrencyTag> skeletonizer(tmesh, np);
   Graph_contraction_skeleton::Skeletonization_report report = skeletonizer.run();
   skeletonizer.convert_to_skeleton(skeleton);
   return report;
@@ -80,11 +84,11 @@ extract_graph_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton
 
 /// \ingroup PkgGraphContractionSkeletonRef
 /// The same without the vertex-to-node map and with default parameters.
-template <class TriangleMesh, class Skeleton>
+template <class ConcurrencyTag = Parallel_if_available_tag, class TriangleMesh, class Skeleton>
 Graph_contraction_skeleton::Skeletonization_report
 extract_graph_contraction_skeleton(const TriangleMesh& tmesh, Skeleton& skeleton)
 {
-  return extract_graph_contraction_skeleton(tmesh, skeleton, parameters::default_values());
+  return extract_graph_contraction_skeleton<ConcurrencyTag>(tmesh, skeleton, parameters::default_values());
 }
 
 } // namespace CGAL

@@ -13,6 +13,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Level_set_slicing.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
 #include <CGAL/Graph_contraction_skeleton/internal/node_placement.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Topology_certificate.h>
@@ -55,6 +56,9 @@ struct Settings
   double node_spacing = 1.0;
   /// Seed of the random choices (ties in greedy seed selection, random fill).
   unsigned random_seed = 0;
+  /// Run the parallel parts on TBB's threads (set from the concurrency tag).
+  /// The result is the same either way, whatever the number of threads.
+  bool parallel = false;
 };
 
 /// \ingroup PkgGraphContractionSkeletonRef
@@ -81,12 +85,28 @@ struct Component_topology
 };
 
 /// \ingroup PkgGraphContractionSkeletonRef
+/// Where the wall time of a skeletonization went, in seconds. The parts are
+/// disjoint; `total` is their sum.
+struct Time_breakdown
+{
+  double initialisation = 0;        ///< surface graph, input topology, AABB tree, normals
+  double seed_selection = 0;        ///< Algorithm 1, line 5
+  double graph_contraction = 0;     ///< line 6: Lloyd relaxation of the graph's nodes (Eq. 1)
+  double surface_clustering = 0;    ///< line 7: Lloyd relaxation of the vertices (Eq. 2), without depth queries
+  double eccentricity = 0;          ///< line 7: the clusters' depth queries of Eq. 2
+  double graph_rebuild = 0;         ///< line 8: the skeleton graph from the clusters
+  double topology_certificate = 0;  ///< certificate, repairs and the topology checks of contraction
+  double refinement = 0;            ///< slicing into rings and node placement
+  double total = 0;
+};
+
+/// \ingroup PkgGraphContractionSkeletonRef
 /// The outcome of a skeletonization, returned by
 /// `extract_graph_contraction_skeleton()`.
 struct Skeletonization_report
 {
   bool converged = false;            ///< no inessential triangle is left
-  bool topology_verified = false;    ///< every closed component has cycle rank = genus
+  bool topology_verified = false;    ///< converged, and every component is closed with cycle rank = genus
   bool nodes_inside = false;         ///< every node is strictly inside (closed input)
   bool stopped_by_callback = false;
   unsigned iterations = 0;
@@ -95,6 +115,7 @@ struct Skeletonization_report
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
+  Time_breakdown time;               ///< of everything since construction
 };
 
 namespace internal {
@@ -107,8 +128,8 @@ public:
   /// `surface` and `topology` come from surface_graph_from_polygons().
   Coupled_contraction_and_clustering(const Surface_graph& surface, const Input_topology& topology,
                                      const Settings& settings)
-    : surface_(surface), topo_(topology), settings_(settings), depth_(surface_, topology.triangle_flipped),
-      clustering_(surface_)
+    : surface_(surface), topo_(topology), settings_(settings), construction_(Clock::now()),
+      depth_(surface_, topology.triangle_flipped), clustering_(surface_)
   {
     // Typical energy of a vertex move, for tolerances.
     double edge_sum = 0;
@@ -126,27 +147,43 @@ public:
     for(double w : surface_.weight) wsum += w;
     mean_weight_ = surface_.number_of_vertices() ? wsum / double(surface_.number_of_vertices()) : 1.;
     compute_vertex_normals();
+    time_.initialisation += std::chrono::duration<double>(Clock::now() - construction_).count();
     restart(settings_.random_seed);
   }
 
   void set_callback(Callback cb) { callback_ = std::move(cb); }
 
+  /// Time spent preparing the input before this object existed (the
+  /// surface graph), counted as initialisation.
+  void add_initialisation_time(double seconds) { time_.initialisation += seconds; }
+
+  /// The time breakdown so far, with its total.
+  Time_breakdown time_breakdown() const
+  {
+    Time_breakdown t = time_;
+    t.total = t.initialisation + t.seed_selection + t.graph_contraction + t.surface_clustering + t.eccentricity +
+              t.graph_rebuild + t.topology_certificate + t.refinement;
+    return t;
+  }
+
   /// Back to Algorithm 1, lines 1-3: one cluster per vertex. Retries
   /// alternate between another seed and a gentler contraction: at level
   /// attempt / 2, the part 1 - r of nodes an iteration may remove shrinks by
-  /// 0.6 per level and the seed cap doubles.
+  /// 0.6 per level and the seed cap doubles. Retries are also careful: they
+  /// cluster the surface at every iteration, with the full 30 sweeps.
   void restart(unsigned seed, unsigned attempt = 0)
   {
     const double level = double(attempt / 2);
     ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, level);
     seed_cap_ = settings_.initial_seed_count * std::pow(2., level);
     iteration_cap_ = settings_.maximum_number_of_iterations * (attempt / 2 + 1);
+    careful_ = attempt > 0;  // a stall is worth the full relaxation at every iteration
     rng_ = CGAL::Random(seed);
     const std::size_t n = surface_.number_of_vertices();
     std::vector<Index> id(n);
     for(Index v = 0; v < n; ++v) id[v] = v;
     clustering_.set_labels(std::move(id), n);
-    G_.build(surface_, clustering_);
+    rebuild_graph();
     iterations_ = 0;
     stalled_steps_ = 0;
     fewest_nodes_ = G_.number_of_nodes();
@@ -172,12 +209,24 @@ public:
     // down to a few hundred nodes, where clusters reach the size of the
     // shape's parts, every iteration removes at most 1 - r of the nodes.
     const double target = std::max(1., std::min(seed_cap_, ratio_ * double(G_.number_of_nodes())));
-    const Seed_selection seeds = select_seeds(G_, std::size_t(std::lround(target)), rng_);
+    Seed_selection seeds;
+    {
+      Scoped_stopwatch watch(time_.seed_selection);
+      seeds = select_seeds(G_, std::size_t(std::lround(target)), rng_);
+    }
     const std::size_t before = G_.number_of_nodes();
     contract_graph(seeds);
-    cluster_surface();
-    if(clustering_.number_of_clusters() == before && !dissolve_blocked_cluster()) split_multiple_contacts();
-    G_.build(surface_, clustering_);
+    // While clusters hold a few vertices they are far smaller than any part
+    // of the shape the mesh resolves: graph contraction alone keeps them
+    // compact, and the eccentricity term, which tells rings from patches
+    // only once clusters span a part, has nothing to decide yet.
+    if(careful_ || vertices_per_cluster() >= min_vertices_per_cluster_for_clustering) cluster_surface();
+    if(clustering_.number_of_clusters() == before)
+    {
+      Scoped_stopwatch watch(time_.topology_certificate);
+      if(!dissolve_blocked_cluster()) split_multiple_contacts();
+    }
+    rebuild_graph();
     node_points_.clear();
     has_refined_ = false;
     ++iterations_;
@@ -197,15 +246,25 @@ public:
       if(!iterate(report)) break;              // stopped by the callback
       if(!G_.converged() && !stalled() && attempt == 0) break;  // the caller's iteration limit
       certify_and_repair(report);
-      evaluate(report);
+      {
+        Scoped_stopwatch watch(time_.topology_certificate);
+        evaluate(report);
+      }
       bool closed_failure = false;
       for(const auto& c : report.components) closed_failure = closed_failure || (c.closed && !c.verified);
       if(!closed_failure || attempt == max_retries) break;
     }
-    report.nodes_relocated = place_nodes_inside();
-    report.nodes_relocated += refine();
-    evaluate(report);
+    {
+      Scoped_stopwatch watch(time_.refinement);
+      report.nodes_relocated = place_nodes_inside();
+      report.nodes_relocated += refine();
+    }
+    {
+      Scoped_stopwatch watch(time_.topology_certificate);
+      evaluate(report);
+    }
     compose_message(report);
+    report.time = time_breakdown();
   }
 
   /// Algorithm 1, line 7 (Level_set_slicing.h): once converged, the surface
@@ -357,6 +416,7 @@ private:
   // it could change.
   void contract_graph(const Seed_selection& seeds)
   {
+    std::unique_ptr<Scoped_stopwatch> watch(new Scoped_stopwatch(time_.graph_contraction));
     Lloyd_clustering groups(G_.graph);
     groups.grow_from_seeds(seeds.seeds);
     std::vector<char> pinned(G_.number_of_nodes(), 0);
@@ -370,6 +430,7 @@ private:
     std::vector<Index> group(old_k);
     for(Index c = 0; c < old_k; ++c) group[c] = groups.label(c);
     std::size_t k = groups.number_of_clusters();
+    watch.reset(new Scoped_stopwatch(time_.topology_certificate));
     undo_topology_changes(group, k);
     merge_blocked_triangles(pinned, group, k);
 
@@ -564,9 +625,37 @@ private:
   // by simple moves only, so no cluster changes its topology.
   void cluster_surface()
   {
-    Eccentric_acvd_energy energy(depth_, normal_, settings_.eccentricity_weight, 0.1,
-                                 mean_weight_ * mean_edge_ * mean_edge_);
-    clustering_.relax(energy, nullptr, true, 30);
+    double clustering_time = 0, depth_time = 0;
+    {
+      Scoped_stopwatch watch(clustering_time);
+      Eccentric_acvd_energy energy(depth_, normal_, settings_.eccentricity_weight, 0.1,
+                                   mean_weight_ * mean_edge_ * mean_edge_, settings_.parallel, &depth_time);
+      clustering_.relax(energy, nullptr, true, surface_clustering_sweeps());
+    }
+    time_.eccentricity += depth_time;
+    time_.surface_clustering += clustering_time - depth_time;
+  }
+
+  double vertices_per_cluster() const
+  {
+    return double(surface_.number_of_vertices()) / double(std::max<std::size_t>(1, clustering_.number_of_clusters()));
+  }
+
+  // A sweep moves a cluster boundary by one vertex at most, so clusters of
+  // s vertices, about sqrt(s) across, settle within a few times sqrt(s)
+  // sweeps: 2 sqrt(s) of them, at least 4, at most 30. A careful attempt
+  // always allows 30.
+  int surface_clustering_sweeps() const
+  {
+    const int most = 30;
+    if(careful_) return most;
+    return int(std::min(double(most), std::max(4., std::ceil(2 * std::sqrt(vertices_per_cluster())))));
+  }
+
+  void rebuild_graph()
+  {
+    Scoped_stopwatch watch(time_.graph_rebuild);
+    G_.build(surface_, clustering_);
   }
 
   void compute_vertex_normals()
@@ -625,11 +714,15 @@ private:
   {
     for(int round = 0; round < 8 && G_.converged(); ++round)
     {
-      const std::size_t splits = split_multiple_contacts() + split_positive_genus();
+      std::size_t splits = 0;
+      {
+        Scoped_stopwatch watch(time_.topology_certificate);
+        splits = split_multiple_contacts() + split_positive_genus();
+      }
       if(splits == 0) return;
       report.repairs += unsigned(splits);
       cluster_surface();
-      G_.build(surface_, clustering_);
+      rebuild_graph();
       if(!iterate(report)) return;
     }
   }
@@ -682,15 +775,21 @@ private:
     if(report.message.size() >= 2) report.message.resize(report.message.size() - 2);
   }
 
+  using Clock = std::chrono::steady_clock;
+
   const Surface_graph& surface_;
   const Input_topology& topo_;
   Settings settings_;
+  Clock::time_point construction_;  // before depth_, whose tree is part of the initialisation
+  Time_breakdown time_;
   Interior_depth depth_;
   Lloyd_clustering clustering_;
   Skeleton_graph G_;
   CGAL::Random rng_;
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iteration_cap_ = 100;          // of the current attempt
+  bool careful_ = false;                  // of the current attempt: a retry clusters fully
+  static constexpr double min_vertices_per_cluster_for_clustering = 30;
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
   static constexpr std::size_t max_blocked_merges = 4;

@@ -29,6 +29,8 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_ECCENTRICITY_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 
 #include <CGAL/AABB_traits.h>
@@ -80,6 +82,7 @@ public:
     if(!triangles_.empty())
     {
       tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
+      tree_->build();  // now, not lazily: queries may run in parallel
       tree_->accelerate_distance_queries();
     }
   }
@@ -259,11 +262,13 @@ private:
 class Eccentric_acvd_energy
 {
 public:
-  /// `vertex_normals`: 3 per vertex, unit, outward.
+  /// `vertex_normals`: 3 per vertex, unit, outward. The depth queries run
+  /// in parallel when `parallel` is set; their wall time is added to
+  /// `*query_time` when it is given.
   Eccentric_acvd_energy(const Interior_depth& depth, const std::vector<double>& vertex_normals, double lambda,
-                        double epsilon, double scale)
+                        double epsilon, double scale, bool parallel = false, double* query_time = nullptr)
     : depth_(depth), vertex_normal_(vertex_normals), lambda_(lambda), eps2_over_pi_(epsilon * epsilon / M_PI),
-      scale_(scale)
+      scale_(scale), parallel_(parallel), query_time_(query_time)
   {}
 
   double tolerance() const { return 1e-12 * scale_; }
@@ -287,20 +292,21 @@ public:
     // would.
     const unsigned sweep = sweep_++;
     if(sweep > 2 && (sweep & (sweep - 1)) != 0) return;
-    for(Index j = 0; j < k; ++j)
-    {
+    double unused = 0;
+    Scoped_stopwatch watch(query_time_ != nullptr ? *query_time_ : unused);
+    parallel_for(k, parallel_, 512, [&](std::size_t j) {
       Cache& e = cache_[j];
-      if(e.valid && !e.changed) continue;
+      if(e.valid && !e.changed) return;
       double x[3];
-      c.centroid(j, x);
+      c.centroid(Index(j), x);
       double nrm[3] = {normal_sum_[3 * j], normal_sum_[3 * j + 1], normal_sum_[3 * j + 2]};
       const double len = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
       for(int m = 0; m < 3; ++m) nrm[m] = len > 0 ? nrm[m] / len : 0.;
-      e.D = depth_.depth(x, e.g, e.hint, 0.1 * std::sqrt(eps2_over_pi_ * c.weight(j)), nrm);
+      e.D = depth_.depth(x, e.g, e.hint, 0.1 * std::sqrt(eps2_over_pi_ * c.weight(Index(j))), nrm);
       for(int m = 0; m < 3; ++m) e.c[m] = x[m];
       e.valid = true;
       e.changed = false;
-    }
+    });
   }
 
   double delta(const Lloyd_clustering& c, Index v, Index a, Index b) const
@@ -375,6 +381,8 @@ private:
   double lambda_;
   double eps2_over_pi_;
   double scale_;
+  bool parallel_;
+  double* query_time_;
   std::vector<Cache> cache_;
 };
 
