@@ -9,6 +9,7 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Coupled_contraction_and_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
+#include <CGAL/Graph_contraction_skeleton/internal/vertex_order.h>
 #include <CGAL/Graph_contraction_skeleton/parameters.h>
 
 #include <CGAL/Default.h>
@@ -280,8 +281,8 @@ public:
       skeleton[s].point = Skeleton_point(p[0], p[1], p[2]);
     }
     for(const auto& e : edges()) boost::add_edge(e.first, e.second, skeleton);
-    for(std::size_t i = 0; i < vertices_.size(); ++i)
-      skeleton[core_->output_node_of(Index(i))].vertices.push_back(vertices_[i]);
+    for(vertex_descriptor v : vertices(tmesh_))  // each list in the mesh's vertex order
+      skeleton[node_of(v)].vertices.push_back(v);
   }
 
   /// Writes the node of every mesh vertex into `vertex_to_node`, a writable
@@ -343,6 +344,17 @@ private:
         polygons.back().push_back(Index(get(vertex_index_, v)));
     }
     Graph_contraction_skeleton::internal::surface_graph_from_polygons(xyz, polygons, surface_, topology_);
+    // Validated in the input's numbering (its messages name input vertices),
+    // then renumbered breadth-first for locality (internal/vertex_order.h).
+    const std::vector<Index> new_index = Graph_contraction_skeleton::internal::breadth_first_numbering(surface_);
+    Graph_contraction_skeleton::internal::renumber_vertices(surface_, topology_, new_index);
+    std::vector<vertex_descriptor> renumbered(vertices_.size());
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+    {
+      renumbered[new_index[i]] = vertices_[i];
+      put(vertex_index_, vertices_[i], std::size_t(new_index[i]));
+    }
+    vertices_.swap(renumbered);
   }
 
   std::vector<std::array<std::size_t, 3> > triangles(bool essential) const

@@ -655,7 +655,7 @@ private:
   void rebuild_graph()
   {
     Scoped_stopwatch watch(time_.graph_rebuild);
-    G_.build(surface_, clustering_);
+    G_.build(surface_, clustering_, settings_.parallel);
   }
 
   void compute_vertex_normals()

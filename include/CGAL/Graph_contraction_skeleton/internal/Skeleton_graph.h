@@ -13,6 +13,7 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -36,8 +37,9 @@ struct Skeleton_graph
   std::size_t number_of_edges() const { return graph.neighbours.size() / 2; }
   bool converged() const { return inessential.empty(); }
 
-  /// Builds G from a clustering of `surface` (labels in [0, k)).
-  void build(const Surface_graph& surface, const Lloyd_clustering& clustering)
+  /// Builds G from a clustering of `surface` (labels in [0, k)); the large
+  /// sorts run in parallel when `parallel` is set, with the same result.
+  void build(const Surface_graph& surface, const Lloyd_clustering& clustering, bool parallel = false)
   {
     const std::size_t k = clustering.number_of_clusters();
     const std::vector<Index>& label = clustering.labels();
@@ -58,7 +60,7 @@ struct Skeleton_graph
         const Index a = label[v], b = label[*p];
         if(a < b) edges.push_back({a, b});
       }
-    std::sort(edges.begin(), edges.end());
+    internal::sort(edges.begin(), edges.end(), parallel);
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     graph.set_edges_unordered(k, edges);
     for(Index c = 0; c < k; ++c)
@@ -74,7 +76,7 @@ struct Skeleton_graph
       std::sort(t.begin(), t.end());
       inessential.push_back(t);
     }
-    std::sort(inessential.begin(), inessential.end());
+    internal::sort(inessential.begin(), inessential.end(), parallel);
     inessential.erase(std::unique(inessential.begin(), inessential.end()), inessential.end());
 
     // Essential triangles: 3-cliques of G that no face realises.

@@ -11,11 +11,13 @@
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_PARALLEL_FOR_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_PARALLEL_FOR_H
 
+#include <algorithm>
 #include <cstddef>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
 namespace CGAL {
@@ -40,6 +42,24 @@ void parallel_for(std::size_t n, bool parallel, std::size_t grain, const F& f)
   (void)grain;
 #endif
   for(std::size_t i = 0; i < n; ++i) f(i);
+}
+
+/// Sorts [begin, end) by `<`, in parallel when asked and possible. Only for
+/// elements that are equal exactly when they compare equivalent (indices,
+/// arrays of indices): then the sorted sequence is the same either way.
+template <class RandomAccessIterator>
+void sort(RandomAccessIterator begin, RandomAccessIterator end, bool parallel)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && end - begin > 10000)
+  {
+    tbb::parallel_sort(begin, end);
+    return;
+  }
+#else
+  (void)parallel;
+#endif
+  std::sort(begin, end);
 }
 
 } // namespace internal
