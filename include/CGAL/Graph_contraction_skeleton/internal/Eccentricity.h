@@ -196,8 +196,11 @@ private:
     vertex_normals_.assign(3 * g.number_of_vertices(), 0.);
     corner_.assign(3 * m, 0);
     edge_normals_.assign(9 * m, 0.);
-    std::vector<std::pair<std::array<Index, 2>, Index> > directed;
-    directed.reserve(3 * m);
+    // The kept triangles on each edge of g: at most two, as the input has
+    // no edge used twice in the same direction. Edge k of t is g's edge
+    // edge_of[3 * t + k].
+    std::vector<std::array<Index, 2> > on_edge(g.edge_ends.size(), {no_index, no_index});
+    std::vector<Index> edge_of(3 * m);
     for(Index t = 0; t < m; ++t)
       for(int k = 0; k < 3; ++k)
       {
@@ -210,19 +213,25 @@ private:
         const double cosine = nu > 0 && nw > 0 ? (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / (nu * nw) : 1.;
         const double angle = std::acos(std::max(-1., std::min(1., cosine)));
         for(int j = 0; j < 3; ++j) vertex_normals_[3 * a + j] += angle * normals_[3 * t + j];
-        directed.push_back({{a, b}, t});
+        edge_of[3 * t + k] = g.edge(a, b);
+        auto& s = on_edge[edge_of[3 * t + k]];
+        s[s[0] == no_index ? 0 : 1] = t;
       }
     for(std::size_t v = 0; v < g.number_of_vertices(); ++v) normalize(&vertex_normals_[3 * v]);
-    std::sort(directed.begin(), directed.end());
+    // Edge a -> b of t: its normal plus that of the twin, the other kept
+    // triangle on the edge if it runs b -> a (none on a border, next to a
+    // dropped triangle, or where the orientations disagree).
     for(Index t = 0; t < m; ++t)
       for(int k = 0; k < 3; ++k)
       {
         const Index a = ids[t][k], b = ids[t][(k + 1) % 3];
         double* e = &edge_normals_[9 * t + 3 * k];
         for(int j = 0; j < 3; ++j) e[j] = normals_[3 * t + j];
-        auto it = std::lower_bound(directed.begin(), directed.end(), std::make_pair(std::array<Index, 2>{b, a}, Index(0)));
-        if(it != directed.end() && it->first[0] == b && it->first[1] == a)
-          for(int j = 0; j < 3; ++j) e[j] += normals_[3 * it->second + j];
+        const auto& s = on_edge[edge_of[3 * t + k]];
+        const Index o = s[0] == t ? s[1] : s[0];
+        if(o != no_index && ((ids[o][0] == b && ids[o][1] == a) || (ids[o][1] == b && ids[o][2] == a) ||
+                             (ids[o][2] == b && ids[o][0] == a)))
+          for(int j = 0; j < 3; ++j) e[j] += normals_[3 * o + j];
         normalize(e);
       }
   }

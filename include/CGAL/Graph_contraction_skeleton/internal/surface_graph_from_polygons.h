@@ -125,6 +125,10 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
   normalize_coordinates(points, g);
 
   // Triangles (fan triangulation of larger polygons).
+  std::size_t triangle_count = 0;
+  for(const auto& p : polygons) triangle_count += p.size() > 2 ? p.size() - 2 : 0;
+  g.triangles.reserve(triangle_count);
+  std::vector<Index> sorted;  // a polygon's vertices, sorted, to find repeats
   for(std::size_t f = 0; f < polygons.size(); ++f)
   {
     const auto& p = polygons[f];
@@ -135,9 +139,17 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
         s << "face " << f << " refers to vertex " << v << " but the mesh has only " << n << " vertices";
         throw Invalid_input(s.str());
       }
-    std::vector<Index> q(p);
-    std::sort(q.begin(), q.end());
-    if(p.size() < 3 || std::adjacent_find(q.begin(), q.end()) != q.end())
+    // Triangles, the common case, are checked without copying.
+    bool repeated;
+    if(p.size() == 3)
+      repeated = p[0] == p[1] || p[1] == p[2] || p[0] == p[2];
+    else
+    {
+      sorted.assign(p.begin(), p.end());
+      std::sort(sorted.begin(), sorted.end());
+      repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
+    }
+    if(p.size() < 3 || repeated)
     {
       std::ostringstream s;
       s << "face " << f << " has " << p.size() << " vertices, of which fewer than three or not all distinct; "
@@ -148,72 +160,78 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
     for(std::size_t i = 1; i + 1 < p.size(); ++i) g.triangles.push_back({p[0], p[i], p[i + 1]});
   }
 
-  // Half-edges (a -> b inside a triangle), sorted, to find edges, their
-  // incident triangles and the link order.
-  struct Half { Index a, b, t; };
-  std::vector<Half> half;
-  half.reserve(3 * g.triangles.size());
-  for(Index t = 0; t < g.triangles.size(); ++t)
-    for(int k = 0; k < 3; ++k) half.push_back({g.triangles[t][k], g.triangles[t][(k + 1) % 3], t});
-  auto key_less = [](const Half& x, const Half& y) { return x.a != y.a ? x.a < y.a : x.b < y.b; };
-  std::sort(half.begin(), half.end(), key_less);
-  for(std::size_t i = 1; i < half.size(); ++i)
-    if(half[i].a == half[i - 1].a && half[i].b == half[i - 1].b)
-    {
-      std::ostringstream s;
-      s << "the edge between vertices " << half[i].a << " and " << half[i].b
-        << " is used twice in the same direction: the mesh is non-manifold or not consistently oriented; "
-        << "repair it first (CGAL::Polygon_mesh_processing::orient_polygon_soup and "
-        << "polygon_soup_to_polygon_mesh)";
-      throw Invalid_input(s.str());
-    }
-  auto has_half = [&](Index a, Index b) {
-    return std::binary_search(half.begin(), half.end(), Half{a, b, 0}, key_less);
-  };
-
-  // Undirected edges and border edges.
-  std::vector<std::array<Index, 2> > edges, border;
-  for(const Half& h : half)
-  {
-    const bool twin = has_half(h.b, h.a);
-    if(!twin) border.push_back({std::min(h.a, h.b), std::max(h.a, h.b)});
-    if(h.a < h.b || !twin) edges.push_back({std::min(h.a, h.b), std::max(h.a, h.b)});
-  }
-
   // Link order: at vertex v, triangle (v, b, c) contributes the step b -> c.
-  std::vector<std::vector<std::array<Index, 2> > > steps(n);
+  // The steps of v hold all its half-edges: v -> b is a 'from', c -> v a
+  // 'to'. They are grouped per vertex by counting (CSR), with no sort of
+  // the whole mesh.
+  using Step = std::array<Index, 2>;
+  std::vector<Index> step_begin(n + 1, 0);
   for(const auto& t : g.triangles)
-    for(int k = 0; k < 3; ++k) steps[t[k]].push_back({t[(k + 1) % 3], t[(k + 2) % 3]});
+    for(Index v : t) ++step_begin[v + 1];
+  for(std::size_t v = 0; v < n; ++v) step_begin[v + 1] += step_begin[v];
+  std::vector<Step> steps(step_begin[n]);
+  {
+    std::vector<Index> fill(step_begin.begin(), step_begin.end() - 1);
+    for(const auto& t : g.triangles)
+      for(int k = 0; k < 3; ++k) steps[fill[t[k]]++] = {t[(k + 1) % 3], t[(k + 2) % 3]};
+  }
+  const Index none = Index(-1);
   g.neighbour_begin.assign(n + 1, 0);
   g.link.assign(n, Link_kind::unordered);
-  std::vector<std::vector<Index> > order(n);
+  g.neighbours.reserve(step_begin[n]);
+  std::vector<Index> next;    // per step of v: the step from its 'to', or none
+  std::vector<char> reached;  // per step of v: its 'from' is the 'to' of a step
   std::size_t non_manifold = 0;
   Index first_non_manifold = 0;
   for(Index v = 0; v < n; ++v)
   {
-    auto& st = steps[v];
-    if(st.empty()) continue;
-    std::sort(st.begin(), st.end());
-    // A start: a 'from' that is nobody's 'to' (border); else any.
-    std::vector<Index> tos;
-    for(const auto& s : st) tos.push_back(s[1]);
-    std::sort(tos.begin(), tos.end());
-    Index start = st[0][0];
-    std::size_t starts = 0;
-    for(const auto& s : st)
-      if(!std::binary_search(tos.begin(), tos.end(), s[0])) { if(starts++ == 0) start = s[0]; }
-    std::vector<Index>& ring = order[v];
-    Index cur = start;
-    for(std::size_t guard = 0; guard <= st.size(); ++guard)
+    Step* const st = steps.data() + step_begin[v];
+    const std::size_t d = step_begin[v + 1] - step_begin[v];
+    if(d == 0) { g.neighbour_begin[v + 1] = g.neighbour_begin[v]; continue; }
+    std::sort(st, st + d);  // by 'from'; degrees are small
+    // Two steps from the same b: the half-edge v -> b is used twice. The
+    // vertices come in increasing order, so this is the smallest such
+    // half-edge, the one to name.
+    for(std::size_t i = 1; i < d; ++i)
+      if(st[i][0] == st[i - 1][0])
+      {
+        std::ostringstream s;
+        s << "the edge between vertices " << v << " and " << st[i][0]
+          << " is used twice in the same direction: the mesh is non-manifold or not consistently oriented; "
+          << "repair it first (CGAL::Polygon_mesh_processing::orient_polygon_soup and "
+          << "polygon_soup_to_polygon_mesh)";
+        throw Invalid_input(s.str());
+      }
+    // Chain the steps: the one leaving each step's 'to', if any.
+    next.assign(d, none);
+    reached.assign(d, 0);
+    for(std::size_t i = 0; i < d; ++i)
     {
-      ring.push_back(cur);
-      auto it = std::lower_bound(st.begin(), st.end(), std::array<Index, 2>{cur, 0});
-      if(it == st.end() || (*it)[0] != cur) break;  // end of an open fan
-      cur = (*it)[1];
+      const Step* it = std::lower_bound(st, st + d, Step{st[i][1], 0});
+      if(it != st + d && (*it)[0] == st[i][1]) { next[i] = Index(it - st); reached[it - st] = 1; }
+    }
+    // A start: a 'from' that is nobody's 'to' (border), the smallest; else
+    // the smallest 'from'.
+    Index first = 0;
+    std::size_t starts = 0;
+    for(std::size_t i = 0; i < d; ++i)
+      if(!reached[i] && starts++ == 0) first = Index(i);
+    // Walk the link from the start; `i` is the step leaving `cur`, if any.
+    const std::size_t ring_begin = g.neighbours.size();
+    const Index start = st[first][0];
+    Index cur = start, i = first;
+    for(std::size_t guard = 0; guard <= d; ++guard)
+    {
+      g.neighbours.push_back(cur);
+      if(i == none) break;  // end of an open fan
+      cur = st[i][1];
+      i = next[i];
       if(cur == start) break;
     }
-    const bool closed = (cur == start) && ring.size() == st.size();
-    const bool open = starts == 1 && ring.size() == st.size() + 1;
+    const std::size_t ring = g.neighbours.size() - ring_begin;
+    g.neighbour_begin[v + 1] = Index(g.neighbours.size());
+    const bool closed = (cur == start) && ring == d;
+    const bool open = starts == 1 && ring == d + 1;
     if(!closed && !open)
     {
       if(non_manifold++ == 0) first_non_manifold = v;
@@ -229,9 +247,6 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
       << "(CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)";
     throw Invalid_input(s.str());
   }
-  for(Index v = 0; v < n; ++v) g.neighbour_begin[v + 1] = g.neighbour_begin[v] + Index(order[v].size());
-  g.neighbours.reserve(g.neighbour_begin[n]);
-  for(Index v = 0; v < n; ++v) g.neighbours.insert(g.neighbours.end(), order[v].begin(), order[v].end());
   g.index_edges();
 
   // Area weights.
@@ -258,7 +273,7 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
 
   // Components, Euler characteristic, border loops, orientation.
   Union_find uf(n);
-  for(const auto& e : edges) uf.unite(e[0], e[1]);
+  for(const auto& e : g.edge_ends) uf.unite(e[0], e[1]);
   topo.component.assign(n, 0);
   std::vector<Index> root_to_comp(n, Index(-1));
   for(Index v = 0; v < n; ++v)
@@ -277,11 +292,18 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
     ++topo.euler_characteristic[topo.component[v]];
     if(g.degree(v) == 0) ++topo.isolated_vertices;
   }
-  for(const auto& e : edges) --topo.euler_characteristic[topo.component[e[0]]];
+  for(const auto& e : g.edge_ends) --topo.euler_characteristic[topo.component[e[0]]];
   for(const auto& t : g.triangles) ++topo.euler_characteristic[topo.component[t[0]]];
+  // Border edges: at a fan vertex, those to the first and last neighbours.
   Union_find loops(n);
   std::vector<char> on_border(n, 0);
-  for(const auto& e : border) { loops.unite(e[0], e[1]); on_border[e[0]] = on_border[e[1]] = 1; }
+  for(Index v = 0; v < n; ++v)
+    if(g.link[v] == Link_kind::fan)
+    {
+      loops.unite(v, g.neighbours_begin(v)[0]);
+      loops.unite(v, g.neighbours_end(v)[-1]);
+      on_border[v] = 1;
+    }
   for(Index v = 0; v < n; ++v)
     if(on_border[v] && loops.find(v) == v) ++topo.border_loops[topo.component[v]];
 
