@@ -216,11 +216,16 @@ public:
     }
     const std::size_t before = G_.number_of_nodes();
     contract_graph(seeds);
-    // While clusters hold a few vertices they are far smaller than any part
-    // of the shape the mesh resolves: graph contraction alone keeps them
-    // compact, and the eccentricity term, which tells rings from patches
-    // only once clusters span a part, has nothing to decide yet.
-    if(careful_ || vertices_per_cluster() >= min_vertices_per_cluster_for_clustering) cluster_surface();
+    // While clusters of a few vertices each are more numerous than the seed
+    // cap (the number of clusters the schedule deems enough for the shape's
+    // parts), they are far smaller than any part: graph contraction alone
+    // keeps them compact, and the eccentricity term, which tells rings from
+    // patches only once clusters span a part, has nothing to decide yet. (On
+    // a coarse mesh, clusters of a few vertices can span a part: there the
+    // surface is clustered from the start.)
+    const bool tiny_clusters = double(clustering_.number_of_clusters()) > seed_cap_ &&
+                               vertices_per_cluster() < min_vertices_per_cluster_for_clustering;
+    if(careful_ || !tiny_clusters) cluster_surface();
     if(clustering_.number_of_clusters() == before)
     {
       Scoped_stopwatch watch(time_.topology_certificate);
