@@ -24,3 +24,13 @@ target_link_libraries(quality_vs_mcf PRIVATE CGAL::Graph_contraction_skeleton CG
 target_include_directories(quality_vs_mcf PRIVATE ${PROJECT_SOURCE_DIR}/test)
 target_compile_definitions(quality_vs_mcf PRIVATE GCS_CGAL_MESHES="${GCS_CGAL_MESHES}"
                            GCS_SHARED_MESHES="${PROJECT_SOURCE_DIR}/../shared/data/meshes")
+
+# Scaling benchmark: both methods on 0 to K Loop subdivisions of armadillo.off
+# and elephant.off, each run in a child process of its own for its peak memory
+# and its time limit.
+#
+#   scaling_vs_mcf [--max-subdivisions K] [--only NAME] [--no-mcf] [--mcf-time-limit S]
+#                  [--our-time-limit S] [--output FILE] [MESH ...]
+add_executable(scaling_vs_mcf scaling_vs_mcf.cpp)
+target_link_libraries(scaling_vs_mcf PRIVATE CGAL::Graph_contraction_skeleton CGAL::Eigen3_support)
+target_compile_definitions(scaling_vs_mcf PRIVATE GCS_CGAL_MESHES="${GCS_CGAL_MESHES}")
