@@ -1,7 +1,7 @@
 // Copyright (c) 2026 The Graph_contraction_skeleton authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// What both benchmarks print about the run: the machine and the date.
+// What the benchmarks print about the run: the machine, the date, the command.
 
 #ifndef GCS_BENCHMARK_COMMON_H
 #define GCS_BENCHMARK_COMMON_H
@@ -40,6 +40,18 @@ inline std::string current_date()
   std::ostringstream out;
   out << std::put_time(std::gmtime(&now), "%Y-%m-%d %H:%M:%S UTC");
   return out.str();
+}
+
+/// `arg` as a POSIX shell would need it, so that a printed command can be rerun.
+inline std::string shell_quoted(const std::string& arg)
+{
+  static const char* const safe = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:+,@%";
+  if(!arg.empty() && arg.find_first_not_of(safe) == std::string::npos)
+    return arg;
+  std::string quoted = "'";
+  for(char c : arg)
+    quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
 }
 
 } // namespace gcs_benchmark

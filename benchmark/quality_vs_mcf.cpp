@@ -225,14 +225,7 @@ Parse_result parse_command_line(int argc, char** argv, Options& options)
   return Parse_result::RUN;
 }
 
-std::string shell_quoted(const std::string& arg)
-{
-  static const char* const safe = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:+,@%";
-  if(!arg.empty() && arg.find_first_not_of(safe) == std::string::npos) return arg;
-  std::string quoted = "'";
-  for(char c : arg) quoted += (c == '\'') ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
+using gcs_benchmark::shell_quoted;
 
 // ---------------------------------------------------------------------------
 // Reading meshes
