@@ -435,6 +435,7 @@ private:
     std::vector<Index> group(old_k);
     for(Index c = 0; c < old_k; ++c) group[c] = groups.label(c);
     std::size_t k = groups.number_of_clusters();
+    watch.reset();  // stop one before starting the other: the parts stay disjoint
     watch.reset(new Scoped_stopwatch(time_.topology_certificate));
     undo_topology_changes(group, k);
     merge_blocked_triangles(pinned, group, k);

@@ -5,8 +5,8 @@
 // order can be far from its connectivity (Loop subdivision appends every
 // new vertex after all the old ones, scans append in acquisition order), and
 // then every sweep over the surface jumps around memory. Renumbering the
-// vertices breadth-first over the edges gives neighbours nearby indices and
-// halves the time of the clustering sweeps on million-vertex meshes. The
+// vertices breadth-first over the edges gives neighbours nearby indices: it
+// cut the clustering sweeps' time by 45% on a 416k-vertex mesh. The
 // order depends on the connectivity and the input's order only, not on the
 // coordinates, so the skeleton stays invariant under rigid motions and
 // scaling.
