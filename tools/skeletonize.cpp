@@ -609,7 +609,12 @@ int main(int argc, char** argv)
 {
   const Options opt = parse(argc, argv);
   const Truth truth = opt.ground_truth.empty() ? Truth() : read_truth(opt.ground_truth);
+  const Clock::time_point reading = Clock::now();
   Mesh mesh = read_mesh(opt.input);
+  const double read_seconds = std::chrono::duration<double>(Clock::now() - reading).count();
+  if(!opt.quiet && read_seconds > 1.0)  // a large file: say so before the run's own progress
+    std::cerr << "skeletonize: read " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces in "
+              << std::fixed << std::setprecision(1) << read_seconds << std::defaultfloat << " s\n";
   const bool mcf = opt.method == Method::MCF;
   const Run run = mcf ? run_mcf(mesh, opt) : run_gcs(mesh, opt);
   const Skeleton& skeleton = run.skeleton;
