@@ -6,6 +6,7 @@
 #ifndef GCS_BENCHMARK_COMMON_H
 #define GCS_BENCHMARK_COMMON_H
 
+#include <cstddef>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -40,6 +41,48 @@ inline std::string current_date()
   std::ostringstream out;
   out << std::put_time(std::gmtime(&now), "%Y-%m-%d %H:%M:%S UTC");
   return out.str();
+}
+
+/// `value` with `digits` digits after the point.
+inline std::string fixed(double value, int digits)
+{
+  std::ostringstream out;
+  out << std::fixed << std::setprecision(digits) << value;
+  return out.str();
+}
+
+/// Text made safe for a Markdown table cell: on one line, '|' escaped.
+inline std::string cell_text(const std::string& text)
+{
+  std::string cell;
+  for(char c : text)
+  {
+    if(c == '|')
+      cell += "\\|";
+    else if(c == '\n' || c == '\r' || c == '\t')
+      cell += ' ';
+    else
+      cell += c;
+  }
+  return cell;
+}
+
+/// The genus by the Euler characteristic `euler` = V - E + F = 2 - 2g, which
+/// holds for a closed connected orientable surface only; otherwise why it
+/// does not apply, as a table cell.
+inline std::string genus_cell(bool closed, std::size_t components, long euler)
+{
+  const long two_g = 2 - euler;
+  if(closed && components == 1 && two_g >= 0 && two_g % 2 == 0)
+    return std::to_string(two_g / 2);
+  std::ostringstream cell;
+  cell << "n/a (";
+  if(!closed)
+    cell << "not closed, ";
+  if(components != 1)
+    cell << components << " components, ";
+  cell << "χ = " << euler << ")";
+  return cell.str();
 }
 
 /// `arg` as a POSIX shell would need it, so that a printed command can be rerun.

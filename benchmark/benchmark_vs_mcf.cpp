@@ -218,21 +218,10 @@ Mesh_facts facts_of(Mesh& mesh)
   return facts;
 }
 
-// Genus per Euler characteristic, V - E + F = 2 - 2g, which holds for a
-// closed connected orientable surface only; otherwise says why it does not apply.
+// Genus per Euler characteristic, or why it does not apply.
 std::string genus_cell(const Mesh_facts& facts)
 {
-  const long two_g = 2 - facts.euler_characteristic;
-  if(facts.closed && facts.components == 1 && two_g >= 0 && two_g % 2 == 0)
-    return std::to_string(two_g / 2);
-  std::ostringstream cell;
-  cell << "n/a (";
-  if(!facts.closed)
-    cell << "not closed, ";
-  if(facts.components != 1)
-    cell << facts.components << " components, ";
-  cell << "χ = " << facts.euler_characteristic << ")";
-  return cell.str();
+  return gcs_benchmark::genus_cell(facts.closed, facts.components, facts.euler_characteristic);
 }
 
 // The size and shape of a skeleton graph.
@@ -335,28 +324,8 @@ const char* const column_titles[NUMBER_OF_COLUMNS] = {
 
 using Row = std::vector<std::string>;
 
-std::string fixed(double value, int digits)
-{
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
-
-// Text made safe for a Markdown table cell.
-std::string cell_text(const std::string& text)
-{
-  std::string cell;
-  for(char c : text)
-  {
-    if(c == '|')
-      cell += "\\|";
-    else if(c == '\n' || c == '\r' || c == '\t')
-      cell += ' ';
-    else
-      cell += c;
-  }
-  return cell;
-}
+using gcs_benchmark::cell_text;
+using gcs_benchmark::fixed;
 
 void print_row(const Row& row)
 {

@@ -483,19 +483,9 @@ std::string genus_of(Mesh& mesh)
   auto component = mesh.add_property_map<Mesh::Face_index, std::size_t>("f:scaling_component", 0).first;
   const std::size_t components = PMP::connected_components(mesh, component);
   mesh.remove_property_map(component);
-  const bool closed = CGAL::is_closed(mesh);
   const long euler = static_cast<long>(num_vertices(mesh)) - static_cast<long>(num_edges(mesh)) +
                      static_cast<long>(num_faces(mesh));
-  if(closed && components == 1 && euler <= 2 && euler % 2 == 0)
-    return std::to_string((2 - euler) / 2);
-  std::ostringstream cell;
-  cell << "n/a (";
-  if(!closed)
-    cell << "not closed, ";
-  if(components != 1)
-    cell << components << " components, ";
-  cell << "χ = " << euler << ")";
-  return cell.str();
+  return gcs_benchmark::genus_cell(CGAL::is_closed(mesh), components, euler);
 }
 
 // ---------------------------------------------------------------------------
@@ -517,12 +507,7 @@ private:
   std::string text_;
 };
 
-std::string fixed(double value, int digits)
-{
-  std::ostringstream out;
-  out << std::fixed << std::setprecision(digits) << value;
-  return out.str();
-}
+using gcs_benchmark::fixed;
 
 // A time limit as given: 120, 0.5.
 std::string plain(double value)
@@ -532,14 +517,7 @@ std::string plain(double value)
   return out.str();
 }
 
-// Text made safe for a Markdown table cell.
-std::string cell_text(const std::string& text)
-{
-  std::string cell;
-  for(char c : one_line(text))
-    cell += (c == '|') ? std::string("\\|") : std::string(1, c);
-  return cell;
-}
+using gcs_benchmark::cell_text;
 
 using Row = std::vector<std::string>;
 
