@@ -170,6 +170,31 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
   }
 }
 
+// Every arm of a star of tubes is a branch of its own, the short ones too:
+// the 4-arm tetrahedral star's 2.5-radius arm and uneven_junction_3's stub,
+// two of its radii long, whose end pieces the band boundaries cut obliquely.
+// uneven_junction_4 and 5 still lose one arm each, so they are not asserted
+// here; recall and precision (0.96-1 on these six, target 0.99) are in
+// doc/quality.md.
+BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
+{
+  for(const char* name : {"tube_junction_3", "tube_junction_4", "tube_junction_5", "tube_junction_6",
+                          "uneven_junction_3", "uneven_junction_6"})
+  {
+    for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+    {
+      if(entry.name != name) continue;
+      gcs_test::Shape s = entry.make();
+      Result r = skeletonize(s.mesh);
+      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+      BOOST_TEST_CONTEXT(name)
+      {
+        BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -21,10 +21,15 @@
 //     point are joined; a short arm's tip inside its junction's band becomes
 //     a piece of its own;
 //  4. bumps, ends shorter than a cap, patches whose base runs along the
-//     surface, and tongues where two fronts met join their neighbour;
+//     surface, and tongues where two fronts met join their neighbour; an
+//     end on a junction stays when its tip sticks out of the junction's
+//     ball by its own radius (a short arm); a ring next to a junction whose
+//     node lies near the surface (a band across the junction's ball beyond
+//     a thin arm's base) joins the junction;
 //  5. a ring's node is the centroid of the plane section orthogonal to the
 //     local axis; an end's node the centroid of the level curve a quarter
-//     circle (pi/2 local radii) below its tip, a round cap's centre; a
+//     circle (pi/2 local radii) below its tip, a round cap's centre (a
+//     short arm's end, the centre of its cap's inscribed ball); a
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches.
 //
@@ -137,7 +142,13 @@ public:
     // end within a local radius of its neighbour's node. Both join the
     // neighbour.
     for(int round = 0; round < 8 && merge_shallow_ends(out); ++round) out = skeleton();
+    place_arm_ends(out);
     centre_on_cross_sections(out, 2);
+    for(int round = 0; round < 4 && merge_shallow_rings_into_junctions(out); ++round)
+    {
+      out = skeleton();
+      centre_on_cross_sections(out, 2);
+    }
     for(Index c = 0; c < k_; ++c)
       if(degree(c) >= 3) climb_to_medial_point(c, out);
     centre_on_cross_sections(out, 1);
@@ -438,6 +449,7 @@ private:
         s2[c] += mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2];
         w[c] += 1;
       }
+    const End_protrusion protruding(*this);
     Union_find uf(k_);
     std::size_t merged = 0;
     for(Index c = 0; c < k_; ++c)
@@ -445,6 +457,12 @@ private:
       if(degree(c) != 1) continue;
       const Index b = *adj_begin(c);
       if(degree(b) == 1) continue;  // two pieces in all
+      // An end on a junction is an arm when its tip sticks out of the
+      // junction's ball by at least its own radius (a short arm's end piece
+      // can be a thin oblique patch of its cap, which the tests below would
+      // take for a bump); else a bump.
+      const double protrusion = protruding.of(c);
+      if(protrusion >= 1.0) continue;
       // The tip's height above where the end starts, in local radii: on a
       // junction, less than one is a bump; on a tube, an end shorter than a
       // cap joins the previous ring, which then holds the cap's centre.
@@ -456,7 +474,7 @@ private:
       for(int j = 0; j < 3; ++j) { base[j] = s1[3 * c + j] / w[c]; c2 += base[j] * base[j]; }
       const double base_radius = std::sqrt(std::max(0., s2[c] / w[c] - c2));
       const bool shallow = vmax[c] - vmin[c] < 3 && depth(base) < 0.3 * base_radius;
-      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
+      if(protrusion < 0 && !shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
       if(uf.find(b) != b || uf.find(c) != c) continue;  // one merge per piece and round
       uf.unite(b, c);
       ++merged;
@@ -465,6 +483,113 @@ private:
     join(uf);
     return true;
   }
+
+  /// How far the tip of an end hanging from a junction sticks out of the
+  /// junction's largest ball and of the balls of the junction's other
+  /// neighbours' nodes, in the end's radius: the least over these balls of
+  /// the tip's distance to the centre minus the radius. The junction's ball
+  /// is centred at the deepest point climbed to from the junction's node or
+  /// centroid, or else from its neighbours' nodes.
+  /// The end's radius is the largest of its local radii, its node's depth
+  /// and the radius of its cap's inscribed ball. An end whose cap's centre
+  /// lies within that radius of the skeleton's segments from the junction
+  /// to its other neighbours is a tongue along a tube: 0. Negative where it
+  /// does not apply (the neighbour is not a junction, or no start point is
+  /// inside the shape).
+  class End_protrusion
+  {
+  public:
+    explicit End_protrusion(const Level_set_slicing& s)
+      : s_(s), nodes_(s.skeleton()), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.)
+    {
+      std::vector<double> members(s.k_, 0.);
+      for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
+      {
+        const Index c = s.label_[v];
+        if(tip_[c] == no_index || s.value_[v] > s.value_[tip_[c]]) tip_[c] = v;
+        r_max_[c] = std::max(r_max_[c], s.radius_[v]);
+        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] += s.g_.point(v)[j];
+        members[c] += 1;
+      }
+      for(Index c = 0; c < s.k_; ++c)
+        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] /= std::max(1., members[c]);
+    }
+
+    /// End `c` (one neighbour).
+    double of(Index c) const
+    {
+      double J[3], r_arm;
+      Index tip;
+      return of(c, J, r_arm, tip);
+    }
+    /// Also gives the junction's centre, the end's radius and its tip.
+    double of(Index c, double J[3], double& r_arm, Index& tip) const
+    {
+      const Index b = *s_.adj_begin(c);
+      if(s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
+      r_arm = r_max_[c];
+      if(s_.inside_(nodes_.point(c))) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
+      tip = tip_[c];
+      const double* t = s_.g_.point(tip);
+      double out = length_between(J, t) - s_.depth(J);
+      // Where two fronts met on a tube, a tongue's tip is on the surface
+      // that the balls of the rings around already touch.
+      for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
+        if(*p != c && s_.inside_(nodes_.point(*p)))
+          out = std::min(out, length_between(nodes_.point(*p), t) - s_.depth(nodes_.point(*p)));
+      // The end's radius: that of its cap's inscribed ball where the cap's
+      // centre is found (the local radius of a short arm's end piece can
+      // be a fraction of the arm's).
+      double X[3];
+      const bool has_cap = cap_centre(t, J, r_arm, X);
+      if(has_cap) r_arm = std::max(r_arm, s_.depth(X));
+      if(out < r_arm) return out / r_arm;
+      // A tongue can also lie along a tube, away from the rings: the
+      // centre of its cap is then on the tube's axis, which the skeleton
+      // already follows (segments from the junction to its other neighbours).
+      if(has_cap)
+        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
+          if(*p != c && distance_to_segment(X, J, nodes_.point(*p)) < r_arm) return 0;
+      return out / r_arm;
+    }
+
+    /// The centre of the cap at tip `t`: climbed to (climb_to_medial_point())
+    /// from half the end's radius inside the tip, towards `J`. False if the
+    /// start is outside, or if the climb slid along an axis (it ends more than
+    /// twice its depth from the tip).
+    bool cap_centre(const double* t, const double* J, double r_arm, double X[3]) const
+    {
+      const double towards = length_between(J, t);
+      if(!(towards > 0)) return false;
+      for(int j = 0; j < 3; ++j) X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (J[j] - t[j]) / towards;
+      if(!s_.inside_(X)) return false;
+      s_.climb_to_medial_point(X);
+      return length_between(X, t) <= 2 * s_.depth(X);
+    }
+
+  private:
+    bool junction_centre(Index b, double J[3]) const
+    {
+      double best = -1;
+      auto try_from = [&](const double* p) {
+        if(!s_.inside_(p)) return;
+        double x[3] = {p[0], p[1], p[2]};
+        s_.climb_to_medial_point(x);
+        const double d = s_.depth(x);
+        if(d > best) { best = d; for(int j = 0; j < 3; ++j) J[j] = x[j]; }
+      };
+      try_from(nodes_.point(b));
+      try_from(&centroid_[3 * std::size_t(b)]);
+      if(best < 0)
+        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p) try_from(nodes_.point(*p));
+      return best >= 0;
+    }
+
+    const Level_set_slicing& s_;
+    const Refined_skeleton nodes_;
+    std::vector<Index> tip_;
+    std::vector<double> r_max_, centroid_;
+  };
 
   /// A short arm can lie wholly inside the band of the junction it leaves,
   /// so its piece has no end of its own. A local maximum of the distance
@@ -513,6 +638,7 @@ private:
   {
     std::vector<double> r(k_, 0.), count(k_, 0.);
     for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    const End_protrusion protruding(*this);
     Union_find uf(k_);
     std::size_t merged = 0;
     for(Index c = 0; c < k_; ++c)
@@ -520,6 +646,7 @@ private:
       if(degree(c) != 1) continue;
       const Index b = *adj_begin(c);
       if(degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
+      if(protruding.of(c) >= 1.0) continue;  // an arm, whatever its node: place_arm_ends()
       // Also a leftover of that meeting: an end within a local radius of
       // the node it hangs from (a real end reaches a cap's centre beyond).
       const double rc = r[c] / count[c];
@@ -532,8 +659,62 @@ private:
     return true;
   }
 
+  /// The end piece of a short arm can be an oblique patch of its cap, whose
+  /// level curve's centre lies near the surface: such an end's node moves to
+  /// the centre of the cap (End_protrusion::cap_centre()).
+  void place_arm_ends(Refined_skeleton& out) const
+  {
+    const End_protrusion protruding(*this);
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) != 1) continue;
+      double J[3];
+      double r_arm;
+      Index tip;
+      if(protruding.of(c, J, r_arm, tip) < 1.0) continue;
+      double* x = &out.xyz[3 * std::size_t(c)];
+      if(inside_(x) && depth(x) >= 0.5 * r_arm) continue;
+      double y[3];
+      if(!protruding.cap_centre(g_.point(tip), J, r_arm, y)) continue;
+      for(int j = 0; j < 3; ++j) x[j] = y[j];
+    }
+  }
+
+  /// Where a thin arm leaves a thick junction, the bands that cross the
+  /// junction's ball beyond the arm's base are rings whose node (the centre
+  /// of a cap of the ball) lies near the surface: such a ring, next to a
+  /// junction, joins it, unless the join would close a triangle (its other
+  /// neighbour adjacent to the junction too: a cycle would be lost).
+  bool merge_shallow_rings_into_junctions(const Refined_skeleton& out)
+  {
+    std::vector<double> r(k_, 0.), count(k_, 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    auto adjacent = [&](Index a, Index b) { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); };
+    Union_find uf(k_);
+    std::vector<char> touched(k_, 0);
+    std::size_t merged = 0;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) != 2 || touched[c]) continue;
+      const Index n0 = adj_begin(c)[0], n1 = adj_begin(c)[1];
+      Index junction = no_index, other = no_index;
+      if(degree(n0) >= 3 && !touched[n0]) { junction = n0; other = n1; }
+      else if(degree(n1) >= 3 && !touched[n1]) { junction = n1; other = n0; }
+      if(junction == no_index || adjacent(other, junction)) continue;
+      const double rc = r[c] / count[c];
+      const double d = depth(out.point(c));
+      if(d >= 0.5 * rc) continue;
+      uf.unite(junction, c);
+      touched[c] = touched[junction] = touched[other] = 1;
+      ++merged;
+    }
+    if(merged == 0) return false;
+    join(uf);
+    return true;
+  }
+
   /// 5. Nodes and edges.
-  Refined_skeleton skeleton()
+  Refined_skeleton skeleton() const
   {
     const std::size_t n = g_.number_of_vertices();
     Refined_skeleton out;
@@ -698,7 +879,10 @@ private:
   /// level curve, as long as it gets deeper (and stays inside).
   void climb_to_medial_point(Index c, Refined_skeleton& out) const
   {
-    double* x = &out.xyz[3 * std::size_t(c)];
+    climb_to_medial_point(&out.xyz[3 * std::size_t(c)]);
+  }
+  void climb_to_medial_point(double* x) const
+  {
     if(!inside_(x)) return;
     double q[3];
     closest_(x, q);
@@ -720,6 +904,15 @@ private:
     }
   }
 
+  static double distance_to_segment(const double* x, const double* a, const double* b)
+  {
+    double ab[3], ax[3], l2 = 0, t = 0;
+    for(int j = 0; j < 3; ++j) { ab[j] = b[j] - a[j]; ax[j] = x[j] - a[j]; l2 += ab[j] * ab[j]; t += ab[j] * ax[j]; }
+    t = l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0.;
+    double p[3];
+    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * ab[j];
+    return length_between(x, p);
+  }
   static double length_between(const double* p, const double* q)
   {
     return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
