@@ -49,12 +49,13 @@ After each `step()` the current skeleton graph (nodes, edges, essential and
 inessential triangles) and the clusters can be read. `run()` iterates to
 convergence, *certifies* the topology (on a closed component of genus g the
 skeleton is connected and has exactly g independent cycles, or the report
-says which component fails and why) and *refines* the graph: every cluster
-with one or two neighbours is cut into slices about `node_spacing` local radii
-long, one node each, at the centre of the slice's cross-section; a junction
-cluster stays one node, where its arms' axes meet. The refined skeleton is a
-subdivision of the converged graph (same topology); from then on the accessors
-below describe it, and the clusters are its slices.
+says which component fails and why) and *refines* the graph: the surface is
+cut into bands of a distance measured in local radii, `node_spacing` wide,
+and every connected piece of a band is a node (a ring at the centre of its
+cross-section, an end at its cap's centre, a junction at the centre of its
+largest inscribed ball). The refined skeleton is kept only if it has the
+certified topology (else the converged graph is output); from then on the
+accessors below describe it, and the clusters are its pieces.
 
 \tparam TriangleMesh a model of `FaceListGraph` (faces of any degree >= 3 are
         accepted and fan-triangulated internally)

@@ -457,12 +457,6 @@ private:
       if(degree(c) != 1) continue;
       const Index b = *adj_begin(c);
       if(degree(b) == 1) continue;  // two pieces in all
-      // An end on a junction is an arm when its tip sticks out of the
-      // junction's ball by at least its own radius (a short arm's end piece
-      // can be a thin oblique patch of its cap, which the tests below would
-      // take for a bump); else a bump.
-      const double protrusion = protruding.of(c);
-      if(protrusion >= 1.0) continue;
       // The tip's height above where the end starts, in local radii: on a
       // junction, less than one is a bump; on a tube, an end shorter than a
       // cap joins the previous ring, which then holds the cap's centre.
@@ -474,8 +468,12 @@ private:
       for(int j = 0; j < 3; ++j) { base[j] = s1[3 * c + j] / w[c]; c2 += base[j] * base[j]; }
       const double base_radius = std::sqrt(std::max(0., s2[c] / w[c] - c2));
       const bool shallow = vmax[c] - vmin[c] < 3 && depth(base) < 0.3 * base_radius;
-      if(protrusion < 0 && !shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
+      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
       if(uf.find(b) != b || uf.find(c) != c) continue;  // one merge per piece and round
+      // An end on a junction is an arm when its tip sticks out of the
+      // junction's ball by at least its own radius, whatever the tests above
+      // say: a short arm's end piece can be a thin oblique patch of its cap.
+      if(protruding.of(c) >= 1.0) continue;
       uf.unite(b, c);
       ++merged;
     }
@@ -488,8 +486,8 @@ private:
   /// junction's largest ball and of the balls of the junction's other
   /// neighbours' nodes, in the end's radius: the least over these balls of
   /// the tip's distance to the centre minus the radius. The junction's ball
-  /// is centred at the deepest point climbed to from the junction's node or
-  /// centroid, or else from its neighbours' nodes.
+  /// is centred at the deepest point climbed to from the junction's node
+  /// (or its centroid, or else its neighbours' nodes, where that is outside).
   /// The end's radius is the largest of its local radii, its node's depth
   /// and the radius of its cap's inscribed ball. An end whose cap's centre
   /// lies within that radius of the skeleton's segments from the junction
@@ -500,7 +498,8 @@ private:
   {
   public:
     explicit End_protrusion(const Level_set_slicing& s)
-      : s_(s), nodes_(s.skeleton()), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.)
+      : s_(s), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
+        centre_state_(s.k_, 0)
     {
       std::vector<double> members(s.k_, 0.);
       for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
@@ -527,6 +526,7 @@ private:
     {
       const Index b = *s_.adj_begin(c);
       if(s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
+      const Refined_skeleton& nodes_ = nodes();
       r_arm = r_max_[c];
       if(s_.inside_(nodes_.point(c))) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
       tip = tip_[c];
@@ -568,27 +568,46 @@ private:
     }
 
   private:
+    /// The nodes of the current pieces, made on first use.
+    const Refined_skeleton& nodes() const
+    {
+      if(!has_nodes_) { nodes_ = s_.skeleton(); has_nodes_ = true; }
+      return nodes_;
+    }
+
+    /// Cached per junction: 0 not yet computed, 1 found, 2 none.
     bool junction_centre(Index b, double J[3]) const
     {
+      if(centre_state_[b] == 0) centre_state_[b] = find_junction_centre(b, &centre_[3 * std::size_t(b)]) ? 1 : 2;
+      for(int j = 0; j < 3; ++j) J[j] = centre_[3 * std::size_t(b) + j];
+      return centre_state_[b] == 1;
+    }
+
+    bool find_junction_centre(Index b, double J[3]) const
+    {
+      const Refined_skeleton& nodes_ = nodes();
       double best = -1;
       auto try_from = [&](const double* p) {
         if(!s_.inside_(p)) return;
         double x[3] = {p[0], p[1], p[2]};
-        s_.climb_to_medial_point(x);
+        s_.climb_to_medial_point(x, 2e-2);
         const double d = s_.depth(x);
         if(d > best) { best = d; for(int j = 0; j < 3; ++j) J[j] = x[j]; }
       };
       try_from(nodes_.point(b));
-      try_from(&centroid_[3 * std::size_t(b)]);
+      if(best < 0) try_from(&centroid_[3 * std::size_t(b)]);
       if(best < 0)
         for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p) try_from(nodes_.point(*p));
       return best >= 0;
     }
 
     const Level_set_slicing& s_;
-    const Refined_skeleton nodes_;
+    mutable Refined_skeleton nodes_;
+    mutable bool has_nodes_ = false;
     std::vector<Index> tip_;
     std::vector<double> r_max_, centroid_;
+    mutable std::vector<double> centre_;
+    mutable std::vector<char> centre_state_;
   };
 
   /// A short arm can lie wholly inside the band of the junction it leaves,
@@ -646,11 +665,11 @@ private:
       if(degree(c) != 1) continue;
       const Index b = *adj_begin(c);
       if(degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
-      if(protruding.of(c) >= 1.0) continue;  // an arm, whatever its node: place_arm_ends()
       // Also a leftover of that meeting: an end within a local radius of
       // the node it hangs from (a real end reaches a cap's centre beyond).
       const double rc = r[c] / count[c];
       if(depth(out.point(c)) >= 0.5 * rc && length_between(out.point(c), out.point(b)) >= rc) continue;
+      if(protruding.of(c) >= 1.0) continue;  // an arm, whatever its node: place_arm_ends()
       uf.unite(b, c);
       ++merged;
     }
@@ -881,14 +900,16 @@ private:
   {
     climb_to_medial_point(&out.xyz[3 * std::size_t(c)]);
   }
-  void climb_to_medial_point(double* x) const
+  /// `tolerance`: the climb stops when its step falls below that fraction
+  /// of the depth.
+  void climb_to_medial_point(double* x, double tolerance = 1e-3) const
   {
     if(!inside_(x)) return;
     double q[3];
     closest_(x, q);
     double d = length_between(x, q);
     double step = 0.25 * d;
-    for(int it = 0; it < 60 && step > 1e-3 * d; ++it)
+    for(int it = 0; it < 60 && step > tolerance * d; ++it)
     {
       double y[3];
       for(int j = 0; j < 3; ++j) y[j] = x[j] + step * (x[j] - q[j]) / d;
