@@ -27,6 +27,7 @@
 #include <chrono>
 #include <cmath>
 #include <string>
+#include <stdexcept>
 
 namespace gcs = CGAL::Graph_contraction_skeleton;
 using Mesh = gcs_test::Mesh;
@@ -133,6 +134,20 @@ gcs::Ground_truth_evaluation against_truth(const gcs_test::Shape& s, const Skele
   for(const auto& p : s.skeleton) truth.push_back({p.points, p.radius});
   return gcs::evaluate_against_ground_truth(skeleton, truth);
 }
+
+/// Skeletonizes the catalogue shape `name` with the default parameters and
+/// measures it against its ground truth.
+gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
+{
+  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+    if(entry.name == name)
+    {
+      gcs_test::Shape s = entry.make();
+      const Result r = skeletonize(s.mesh);
+      return against_truth(s, r.skeleton);
+    }
+  throw std::invalid_argument("no catalogue shape named " + name);
+}
 } // namespace
 
 BOOST_AUTO_TEST_CASE(whole_catalogue)
@@ -152,20 +167,14 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
 {
   for(const char* name : {"capsule", "torus", "curved_tube", "tapered_tube", "tapered_curved_tube", "trefoil_knot"})
   {
-    for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+    const gcs::Ground_truth_evaluation e = skeletonize_against_truth(name);
+    BOOST_TEST_CONTEXT(name)
     {
-      if(entry.name != name) continue;
-      gcs_test::Shape s = entry.make();
-      Result r = skeletonize(s.mesh);
-      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-      BOOST_TEST_CONTEXT(name)
-      {
-        BOOST_TEST(e.node_error_mean <= 0.06);
-        BOOST_TEST(e.node_error_p95 <= 0.20);
-        BOOST_TEST(e.recall >= 0.99);
-        BOOST_TEST(e.precision >= 0.99);
-        BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-      }
+      BOOST_TEST(e.node_error_mean <= 0.06);
+      BOOST_TEST(e.node_error_p95 <= 0.20);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
     }
   }
 }
@@ -181,17 +190,8 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
   for(const char* name : {"tube_junction_3", "tube_junction_4", "tube_junction_5", "tube_junction_6",
                           "uneven_junction_3", "uneven_junction_6"})
   {
-    for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
-    {
-      if(entry.name != name) continue;
-      gcs_test::Shape s = entry.make();
-      Result r = skeletonize(s.mesh);
-      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-      BOOST_TEST_CONTEXT(name)
-      {
-        BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-      }
-    }
+    const gcs::Ground_truth_evaluation e = skeletonize_against_truth(name);
+    BOOST_TEST_CONTEXT(name) { BOOST_TEST(e.skeleton_leaves == e.truth_leaves); }
   }
 }
 
