@@ -499,7 +499,7 @@ private:
   public:
     explicit End_protrusion(const Level_set_slicing& s)
       : s_(s), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
-        centre_state_(s.k_, 0)
+        centre_state_(s.k_, 0), node_inside_(s.k_, 0)
     {
       std::vector<double> members(s.k_, 0.);
       for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
@@ -528,14 +528,14 @@ private:
       if(s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
       const Refined_skeleton& nodes_ = nodes();
       r_arm = r_max_[c];
-      if(s_.inside_(nodes_.point(c))) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
+      if(node_inside(c)) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
       tip = tip_[c];
       const double* t = s_.g_.point(tip);
       double out = length_between(J, t) - s_.depth(J);
       // Where two fronts met on a tube, a tongue's tip is on the surface
       // that the balls of the rings around already touch.
       for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
-        if(*p != c && s_.inside_(nodes_.point(*p)))
+        if(*p != c && node_inside(*p))
           out = std::min(out, length_between(nodes_.point(*p), t) - s_.depth(nodes_.point(*p)));
       // The end's radius: that of its cap's inscribed ball where the cap's
       // centre is found (the local radius of a short arm's end piece can
@@ -562,8 +562,7 @@ private:
       const double towards = length_between(J, t);
       if(!(towards > 0)) return false;
       for(int j = 0; j < 3; ++j) X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (J[j] - t[j]) / towards;
-      if(!s_.inside_(X)) return false;
-      s_.climb_to_medial_point(X);
+      if(!s_.climb_to_medial_point(X)) return false;
       return length_between(X, t) <= 2 * s_.depth(X);
     }
 
@@ -573,6 +572,13 @@ private:
     {
       if(!has_nodes_) { nodes_ = s_.skeleton(); has_nodes_ = true; }
       return nodes_;
+    }
+
+    /// Whether piece `c`'s node is inside the shape, cached.
+    bool node_inside(Index c) const
+    {
+      if(node_inside_[c] == 0) node_inside_[c] = s_.inside_(nodes().point(c)) ? 1 : 2;
+      return node_inside_[c] == 1;
     }
 
     /// Cached per junction: 0 not yet computed, 1 found, 2 none.
@@ -588,9 +594,8 @@ private:
       const Refined_skeleton& nodes_ = nodes();
       double best = -1;
       auto try_from = [&](const double* p) {
-        if(!s_.inside_(p)) return;
         double x[3] = {p[0], p[1], p[2]};
-        s_.climb_to_medial_point(x, 2e-2);
+        if(!s_.climb_to_medial_point(x, 2e-2)) return;
         const double d = s_.depth(x);
         if(d > best) { best = d; for(int j = 0; j < 3; ++j) J[j] = x[j]; }
       };
@@ -607,7 +612,7 @@ private:
     std::vector<Index> tip_;
     std::vector<double> r_max_, centroid_;
     mutable std::vector<double> centre_;
-    mutable std::vector<char> centre_state_;
+    mutable std::vector<char> centre_state_, node_inside_;
   };
 
   /// A short arm can lie wholly inside the band of the junction it leaves,
@@ -895,16 +900,17 @@ private:
   /// Where tubes meet, the centre of the largest ball inside the shape is
   /// the junction: a junction node climbs the distance to the surface,
   /// stepping away from its closest surface point, from the centroid of its
-  /// level curve, as long as it gets deeper (and stays inside).
+  /// level curve, as long as it gets deeper (its steps, shorter than the
+  /// depth, stay inside).
   void climb_to_medial_point(Index c, Refined_skeleton& out) const
   {
     climb_to_medial_point(&out.xyz[3 * std::size_t(c)]);
   }
   /// `tolerance`: the climb stops when its step falls below that fraction
-  /// of the depth.
-  void climb_to_medial_point(double* x, double tolerance = 1e-3) const
+  /// of the depth. False (and x unchanged) if x is not inside the shape.
+  bool climb_to_medial_point(double* x, double tolerance = 1e-3) const
   {
-    if(!inside_(x)) return;
+    if(!inside_(x)) return false;
     double q[3];
     closest_(x, q);
     double d = length_between(x, q);
@@ -916,13 +922,16 @@ private:
       double qy[3];
       closest_(y, qy);
       const double dy = length_between(y, qy);
-      if(dy > d && inside_(y))
+      // Steps are shorter than the depth, so y is inside like x: the ball
+      // of radius d around x holds no surface point.
+      if(dy > d)
       {
         for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
         d = dy;
       }
       else step *= 0.5;
     }
+    return true;
   }
 
   static double distance_to_segment(const double* x, const double* a, const double* b)
