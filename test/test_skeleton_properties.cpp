@@ -209,6 +209,28 @@ BOOST_AUTO_TEST_CASE(elephant_eight_knot)
   }
 }
 
+// Vertices that do not see their piece's node move to a neighbouring
+// cluster whose node they see (clusters staying connected: check_closed_shape
+// elsewhere checks that on every shape). Measured: the fraction of vertices
+// that see their own node went from 85.8% / 87.9% to 94.8% / 94.2% on
+// these meshes; the target, 99.5% on every real mesh, is not met.
+// The bound below is a regression guard a little under the measured values.
+BOOST_AUTO_TEST_CASE(vertices_move_to_a_cluster_whose_node_they_see)
+{
+  for(const char* name : {"elephant.off", "armadillo.off"})
+  {
+    Mesh mesh = read_cgal_mesh(name);
+    Result r = skeletonize(mesh);
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST(gcs_test::mapping_violation(mesh, r.skeleton, r.node) == "");
+      const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
+      BOOST_TEST(r.report.vertices_remapped > 0u);
+      BOOST_TEST(e.reliability_own_node >= 0.94);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
 {
   for(const char* name : {"hand.off", "dino.off", "armadillo.off"})

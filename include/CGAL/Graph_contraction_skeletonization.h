@@ -54,8 +54,11 @@ cut into bands of a distance measured in local radii, `node_spacing` wide,
 and every connected piece of a band is a node (a ring at the centre of its
 cross-section, an end at its cap's centre, a junction at the centre of its
 largest inscribed ball). The refined skeleton is kept only if it has the
-certified topology (else the converged graph is output); from then on the
-accessors below describe it, and the clusters are its pieces.
+certified topology (else the converged graph is output). Last, a vertex
+that does not see its piece's node (the segment between them leaves the
+shape) moves to a neighbouring cluster whose node it sees, where that keeps
+the clusters connected. From then on the accessors below describe the
+refined skeleton, and the clusters are its pieces after that reassignment.
 
 \tparam TriangleMesh a model of `FaceListGraph` (faces of any degree >= 3 are
         accepted and fan-triangulated internally)

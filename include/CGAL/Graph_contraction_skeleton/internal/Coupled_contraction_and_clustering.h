@@ -11,6 +11,7 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Level_set_slicing.h>
+#include <CGAL/Graph_contraction_skeleton/internal/visible_mapping.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
@@ -113,6 +114,7 @@ struct Skeletonization_report
   unsigned repairs = 0;              ///< clusters split by the topology certificate
   unsigned retries = 0;              ///< full restarts with another random seed
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
+  std::size_t vertices_remapped = 0; ///< vertices given to a nearby node they see, not their piece's
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
   Time_breakdown time;               ///< of everything since construction
@@ -263,6 +265,7 @@ public:
       Scoped_stopwatch watch(time_.refinement);
       report.nodes_relocated = place_nodes_inside();
       report.nodes_relocated += refine();
+      if(has_refined_) report.vertices_remapped = map_to_visible_nodes();
     }
     {
       Scoped_stopwatch watch(time_.topology_certificate);
@@ -300,6 +303,18 @@ public:
     has_refined_ = true;
     return move_nodes_inside(surface_, refined_.vertex_node, closed, depth_, normal_, 1e-9 * mean_edge_,
                              refined_.xyz);
+  }
+
+  /// The refined map made reliable (visible_mapping.h): a vertex that does
+  /// not see its piece's node goes to a neighbouring cluster whose node it
+  /// sees, clusters staying connected. Returns the number of vertices
+  /// reassigned.
+  std::size_t map_to_visible_nodes()
+  {
+    std::vector<char> closed(surface_.number_of_vertices(), 0);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
+    return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth_, settings_.parallel,
+                                         refined_.vertex_node);
   }
 
   /// Whether a refined skeleton has, per component, one connected piece with
