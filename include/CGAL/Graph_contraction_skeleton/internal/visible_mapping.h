@@ -54,12 +54,18 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
 
   const std::vector<Index> before(label);
   std::vector<std::pair<double, Index> > near;
+  // A vertex that failed to move fails again until a neighbour's label
+  // changes (its candidates, their links and what it sees depend on nothing
+  // else): only such `dirty` vertices are examined again.
+  std::vector<char> dirty(blind);
   for(int sweep = 0; sweep < 64; ++sweep)
   {
     std::size_t moves = 0;
     std::vector<Index> still;
     for(Index v : pending)
     {
+      if(!dirty[v]) { still.push_back(v); continue; }
+      dirty[v] = 0;
       const Index own = label[v];
       const double* p = g.point(v);
       near.clear();
@@ -84,6 +90,8 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
         label[v] = a;
         moved = true;
         ++moves;
+        for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
+          if(blind[*q]) dirty[*q] = 1;
         break;
       }
       if(!moved) still.push_back(v);
