@@ -114,7 +114,7 @@ struct Skeletonization_report
   unsigned repairs = 0;              ///< clusters split by the topology certificate
   unsigned retries = 0;              ///< full restarts with another random seed
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
-  std::size_t vertices_remapped = 0; ///< vertices given to a nearby node they see, not their piece's
+  std::size_t vertices_remapped = 0; ///< vertices moved to a neighbouring cluster whose node they see
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
   Time_breakdown time;               ///< of everything since construction

@@ -76,7 +76,6 @@ public:
       if(!(len > 0)) continue;
       triangles_.emplace_back(Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2]), Point(r[0], r[1], r[2]));
       ids.push_back(f);
-      triangle_vertices_.push_back(g.triangles[t]);
       for(int k = 0; k < 3; ++k) normals_.push_back(n[k] / len);
     }
     compute_pseudo_normals(g, ids);
@@ -164,7 +163,7 @@ public:
     tree_->all_intersected_primitives(K::Segment_3(a, b), std::back_inserter(hits));
     for(Iterator it : hits)
     {
-      const std::array<Index, 3>& f = triangle_vertices_[std::size_t(it - triangles_.begin())];
+      const Index* f = &corner_[3 * std::size_t(it - triangles_.begin())];
       if(f[0] == v || f[1] == v || f[2] == v) continue;
       if(it->has_on(b) && CGAL::orientation(it->vertex(0), it->vertex(1), it->vertex(2), a) != CGAL::COPLANAR)
         continue;
@@ -282,7 +281,6 @@ private:
   }
 
   std::vector<Triangle> triangles_;
-  std::vector<std::array<Index, 3> > triangle_vertices_;  // per triangle of the tree: its surface vertices
   std::vector<double> normals_;         // per kept triangle, unit, outward
   std::vector<double> edge_normals_;    // per kept triangle, 3 edges (corner k to k+1)
   std::vector<double> vertex_normals_;  // per vertex, angle-weighted
