@@ -57,8 +57,10 @@ largest inscribed ball). The refined skeleton is kept only if it has the
 certified topology (else the converged graph is output). Last, a vertex
 that does not see its piece's node (the segment between them leaves the
 shape) moves to a neighbouring cluster whose node it sees, where that keeps
-the clusters connected. From then on the accessors below describe the
-refined skeleton, and the clusters are its pieces after that reassignment.
+the clusters connected (in the output map only: without a refinement, the
+converged graph's clusters are reassigned so in `node_of()`). From then on
+the accessors below describe the refined skeleton, and the clusters are its
+pieces after that reassignment.
 
 \tparam TriangleMesh a model of `FaceListGraph` (faces of any degree >= 3 are
         accepted and fan-triangulated internally)

@@ -191,6 +191,7 @@ public:
     fewest_nodes_ = G_.number_of_nodes();
     node_points_.clear();
     has_refined_ = false;
+    converged_map_.clear();
   }
 
   bool converged() const { return G_.converged(); }
@@ -236,6 +237,7 @@ public:
     rebuild_graph();
     node_points_.clear();
     has_refined_ = false;
+    converged_map_.clear();
     ++iterations_;
     return true;
   }
@@ -265,7 +267,7 @@ public:
       Scoped_stopwatch watch(time_.refinement);
       report.nodes_relocated = place_nodes_inside();
       report.nodes_relocated += refine();
-      if(has_refined_) report.vertices_remapped = map_to_visible_nodes();
+      report.vertices_remapped = map_to_visible_nodes();
     }
     {
       Scoped_stopwatch watch(time_.topology_certificate);
@@ -309,12 +311,20 @@ public:
   /// not see its piece's node goes to a neighbouring cluster whose node it
   /// sees, clusters staying connected. Returns the number of vertices
   /// reassigned.
+  /// Without a refined skeleton, the map of the graph that is output (the
+  /// clusters) is remapped in a copy, `converged_map_`.
   std::size_t map_to_visible_nodes()
   {
     std::vector<char> closed(surface_.number_of_vertices(), 0);
     for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
-    return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth_, settings_.parallel,
-                                         refined_.vertex_node);
+    if(has_refined_)
+      return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth_, settings_.parallel,
+                                           refined_.vertex_node);
+    std::vector<double> points(3 * G_.number_of_nodes());
+    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+      for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
+    converged_map_ = clustering_.labels();
+    return map_vertices_to_visible_nodes(surface_, closed, points, depth_, settings_.parallel, converged_map_);
   }
 
   /// Whether a refined skeleton has, per component, one connected piece with
@@ -354,7 +364,11 @@ public:
     return has_refined_ ? refined_.number_of_nodes() : G_.number_of_nodes();
   }
   const double* output_point(Index a) const { return has_refined_ ? refined_.point(a) : node_point(a); }
-  Index output_node_of(Index v) const { return has_refined_ ? refined_.vertex_node[v] : clustering_.label(v); }
+  Index output_node_of(Index v) const
+  {
+    if(has_refined_) return refined_.vertex_node[v];
+    return converged_map_.empty() ? clustering_.label(v) : converged_map_[v];
+  }
   /// Edges (a, b), a < b, sorted.
   std::vector<std::array<Index, 2> > output_edges() const
   {
@@ -820,6 +834,7 @@ private:
   std::vector<double> node_points_;  // set by place_nodes_inside()
   Refined_skeleton refined_;         // set by refine()
   bool has_refined_ = false;
+  std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
   Callback callback_;
 };
 
