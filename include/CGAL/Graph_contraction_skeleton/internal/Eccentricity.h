@@ -38,6 +38,8 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
+#include <boost/function_output_iterator.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -159,17 +161,17 @@ public:
   {
     if(empty()) return false;
     const Point a(x[0], x[1], x[2]), b(pv[0], pv[1], pv[2]);
-    std::vector<Iterator> hits;
-    tree_->all_intersected_primitives(K::Segment_3(a, b), std::back_inserter(hits));
-    for(Iterator it : hits)
-    {
+    bool blocked = false;  // the hits are inspected as they come: no list per query
+    auto inspect = [&](Iterator it) {
+      if(blocked) return;
       const Index* f = &corner_[3 * std::size_t(it - triangles_.begin())];
-      if(f[0] == v || f[1] == v || f[2] == v) continue;
+      if(f[0] == v || f[1] == v || f[2] == v) return;
       if(it->has_on(b) && CGAL::orientation(it->vertex(0), it->vertex(1), it->vertex(2), a) != CGAL::COPLANAR)
-        continue;
-      return false;
-    }
-    return true;
+        return;
+      blocked = true;
+    };
+    tree_->all_intersected_primitives(K::Segment_3(a, b), boost::make_function_output_iterator(inspect));
+    return !blocked;
   }
 
   /// First surface point hit by the ray from `p` along `dir`, if any, at a
