@@ -97,7 +97,9 @@ struct Time_breakdown
   double eccentricity = 0;          ///< line 7: the clusters' depth queries of Eq. 2
   double graph_rebuild = 0;         ///< line 8: the skeleton graph from the clusters
   double topology_certificate = 0;  ///< certificate, repairs and the topology checks of contraction
-  double refinement = 0;            ///< slicing into rings and node placement
+  double refinement = 0;            ///< slicing into rings, node placement and the visible mapping; with
+                                    ///< `Parallel_tag` the slicing runs beside the iterations, and only
+                                    ///< the wait for it after them is counted
   double total = 0;
 };
 
@@ -243,25 +245,23 @@ public:
   }
 
   /// Steps until convergence, then certifies the topology and repairs or
-  /// restarts as needed. Fills `report`.
+  /// restarts as needed, then refines. Fills `report`.
+  ///
+  /// The slicing of the refinement (Level_set_slicing.h) reads nothing but
+  /// the surface, so when running in parallel it is made beside the
+  /// iterations, on another thread, and used once they have converged; run
+  /// sequentially, it is made after them, and only if they converged. The
+  /// result is the same either way. The time breakdown's `refinement`
+  /// counts the wall time after the iterations: waiting for the slicing,
+  /// adopting it and the visible mapping.
   void run(Skeletonization_report& report)
   {
-    const unsigned max_retries = 6;
-    for(unsigned attempt = 0;; ++attempt)
     {
-      report = Skeletonization_report();
-      report.retries = attempt;
-      if(attempt > 0) restart(settings_.random_seed + 7919u * attempt, attempt);
-      if(!iterate(report)) break;              // stopped by the callback
-      if(!G_.converged() && !stalled() && attempt == 0) break;  // the caller's iteration limit
-      certify_and_repair(report);
-      {
-        Scoped_stopwatch watch(time_.topology_certificate);
-        evaluate(report);
-      }
-      bool closed_failure = false;
-      for(const auto& c : report.components) closed_failure = closed_failure || (c.closed && !c.verified);
-      if(!closed_failure || attempt == max_retries) break;
+      Concurrent_task slicing(settings_.parallel && settings_.node_spacing > 0 && !sliced_,
+                              [this]() { slice_surface(); });
+      iterate_and_certify(report);
+      Scoped_stopwatch watch(time_.refinement);
+      slicing.wait();
     }
     {
       Scoped_stopwatch watch(time_.refinement);
@@ -278,33 +278,44 @@ public:
   }
 
   /// Algorithm 1, line 7 (Level_set_slicing.h): once converged, the surface
-  /// is sliced into rings one local radius long, each a node. The slicing
-  /// is kept only if it has the topology the certificate established (per
-  /// component, cycle rank = genus); else it is tried from the extreme vertex
-  /// instead of the source ring, then both with bands twice and four times
-  /// as many edges wide, and else the converged graph is output.
-  /// Returns the number of refined nodes that had to be moved inside.
+  /// is sliced into rings one local radius long, each a node (slice_surface()).
+  /// The slicing is kept only if it has the topology the certificate
+  /// established (per component, cycle rank = genus); else the converged
+  /// graph is output. Returns the number of refined nodes that had to be
+  /// moved inside.
   std::size_t refine()
   {
     has_refined_ = false;
     if(!G_.converged() || !(settings_.node_spacing > 0)) return 0;
-    const Interior_depth& depth = depth_;
-    Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
-                              [&depth](const double* p, double* q) { depth.closest_point(p, q); });
-    bool ok = false;
-    for(int attempt = 0; attempt < 6 && !ok; ++attempt)
-    {
-      const double edges_per_band[3] = {1.5, 3., 6.};
-      refined_ = slicing.slice(settings_.node_spacing, edges_per_band[attempt / 2], attempt % 2 == 1);
-      ok = has_input_topology(refined_);
-    }
-    if(!ok) return 0;
+    if(!sliced_) slice_surface();
+    if(!slicing_has_input_topology_) return 0;
+    refined_ = slicing_;
     std::vector<char> closed(refined_.number_of_nodes(), 1);
     for(Index v = 0; v < surface_.number_of_vertices(); ++v)
       if(!topo_.is_closed(topo_.component[v])) closed[refined_.vertex_node[v]] = 0;
     has_refined_ = true;
     return move_nodes_inside(surface_, refined_.vertex_node, closed, depth_, normal_, 1e-9 * mean_edge_,
                              refined_.xyz);
+  }
+
+  /// The slicing, made once: from the source rings, else from the extreme
+  /// vertex, then both with bands twice and four times as many edges wide,
+  /// until one has the input's topology. Reads only the surface, its
+  /// topology and the depth queries, so it may run beside the iterations.
+  void slice_surface()
+  {
+    if(sliced_) return;
+    const Interior_depth& depth = depth_;
+    Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
+                              [&depth](const double* p, double* q) { depth.closest_point(p, q); });
+    slicing_has_input_topology_ = false;
+    for(int attempt = 0; attempt < 6 && !slicing_has_input_topology_; ++attempt)
+    {
+      const double edges_per_band[3] = {1.5, 3., 6.};
+      slicing_ = slicing.slice(settings_.node_spacing, edges_per_band[attempt / 2], attempt % 2 == 1);
+      slicing_has_input_topology_ = has_input_topology(slicing_);
+    }
+    sliced_ = true;
   }
 
   /// The refined map made reliable (visible_mapping.h): a vertex that does
@@ -715,6 +726,29 @@ private:
     }
   }
 
+  // The outer iterations to convergence, the certificate and its repairs,
+  // with restarts from other seeds while a closed component fails it.
+  void iterate_and_certify(Skeletonization_report& report)
+  {
+    const unsigned max_retries = 6;
+    for(unsigned attempt = 0;; ++attempt)
+    {
+      report = Skeletonization_report();
+      report.retries = attempt;
+      if(attempt > 0) restart(settings_.random_seed + 7919u * attempt, attempt);
+      if(!iterate(report)) break;              // stopped by the callback
+      if(!G_.converged() && !stalled() && attempt == 0) break;  // the caller's iteration limit
+      certify_and_repair(report);
+      {
+        Scoped_stopwatch watch(time_.topology_certificate);
+        evaluate(report);
+      }
+      bool closed_failure = false;
+      for(const auto& c : report.components) closed_failure = closed_failure || (c.closed && !c.verified);
+      if(!closed_failure || attempt == max_retries) break;
+    }
+  }
+
   // Returns false when the callback asked to stop.
   bool iterate(Skeletonization_report& report)
   {
@@ -834,6 +868,9 @@ private:
   std::vector<double> node_points_;  // set by place_nodes_inside()
   Refined_skeleton refined_;         // set by refine()
   bool has_refined_ = false;
+  Refined_skeleton slicing_;              // slice_surface()'s result, once sliced_
+  bool sliced_ = false;
+  bool slicing_has_input_topology_ = false;
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
   Callback callback_;
 };

@@ -1,12 +1,16 @@
 // Copyright (c) 2026 The Graph_contraction_skeleton authors.
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
-// The one way the package runs work in parallel: a loop over indices whose
-// iterations are independent (each writes only what belongs to its index).
-// With TBB (CGAL_LINKED_WITH_TBB) and `parallel` set, the range is split
-// among TBB's threads; otherwise it runs in order. Either way every
-// iteration computes the same thing, so the result does not depend on the
-// number of threads.
+// The ways the package runs work in parallel:
+//  - a loop over indices whose iterations are independent (each writes only
+//    what belongs to its index). With TBB (CGAL_LINKED_WITH_TBB) and
+//    `parallel` set, the range is split among TBB's threads; otherwise it
+//    runs in order;
+//  - a parallel sort of elements that have no distinct equivalent ones;
+//  - one task that reads nothing the caller writes meanwhile, run on
+//    another thread while the caller goes on (Concurrent_task).
+// Each computes the same thing whatever the threads, so the result does not
+// depend on their number.
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_PARALLEL_FOR_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_PARALLEL_FOR_H
@@ -18,7 +22,12 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+#include <tbb/task_group.h>
 #endif
+
+#include <exception>
+#include <functional>
+#include <memory>
 
 namespace CGAL {
 namespace Graph_contraction_skeleton {
@@ -61,6 +70,53 @@ void sort(RandomAccessIterator begin, RandomAccessIterator end, bool parallel)
 #endif
   std::sort(begin, end);
 }
+
+/// Starts `task` on another thread when `concurrent` is set and TBB is
+/// there, and waits for it in wait() or, at the latest, in the destructor
+/// (so that it never outlives what it reads). Otherwise it does not run at
+/// all: the caller runs the work itself where it needs it. The task must
+/// read nothing that the caller writes before wait().
+class Concurrent_task
+{
+public:
+  Concurrent_task(bool concurrent, std::function<void()> task)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(concurrent)
+    {
+      group_ = std::make_unique<tbb::task_group>();
+      group_->run(std::move(task));
+    }
+#else
+    (void)concurrent;
+    (void)task;
+#endif
+  }
+  Concurrent_task(const Concurrent_task&) = delete;
+  Concurrent_task& operator=(const Concurrent_task&) = delete;
+
+  /// Waits for the task; rethrows what it threw.
+  void wait()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(group_)
+    {
+      std::unique_ptr<tbb::task_group> g = std::move(group_);
+      g->wait();
+    }
+#endif
+  }
+
+  ~Concurrent_task()
+  {
+    try { wait(); } catch(...) {}  // unwinding already: the first exception wins
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::task_group> group_;
+#endif
+};
 
 } // namespace internal
 } // namespace Graph_contraction_skeleton
