@@ -85,7 +85,15 @@ public:
     {
       tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
       tree_->build();  // now, not lazily: queries may run in parallel
-      tree_->accelerate_distance_queries();
+      // Queries without a hint start from the nearest of these points: one
+      // triangle corner in four is as good a start as all of them, and its
+      // kd-tree is four times cheaper to build (0.2 s against 0.9 s for the
+      // 3.3 million triangles of armadillo subdivided three times).
+      std::vector<Tree::Point_and_primitive_id> hints;
+      hints.reserve(triangles_.size() / 4 + 1);
+      for(std::size_t t = 0; t < triangles_.size(); t += 4)
+        hints.emplace_back(triangles_[t].vertex(0), triangles_.begin() + std::ptrdiff_t(t));
+      tree_->accelerate_distance_queries(hints.begin(), hints.end());
     }
   }
 
