@@ -27,6 +27,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <mutex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -90,7 +91,9 @@ struct Component_topology
 /// disjoint; `total` is their sum.
 struct Time_breakdown
 {
-  double initialisation = 0;        ///< surface graph, input topology, AABB tree, normals
+  double initialisation = 0;        ///< surface graph, input topology, AABB tree, normals; with
+                                    ///< `Parallel_tag` the tree is built beside the first iterations,
+                                    ///< and only the wait for it is counted
   double seed_selection = 0;        ///< Algorithm 1, line 5
   double graph_contraction = 0;     ///< line 6: Lloyd relaxation of the graph's nodes (Eq. 1)
   double surface_clustering = 0;    ///< line 7: Lloyd relaxation of the vertices (Eq. 2), without depth queries
@@ -132,8 +135,8 @@ public:
   /// `surface` and `topology` come from surface_graph_from_polygons().
   Coupled_contraction_and_clustering(const Surface_graph& surface, const Input_topology& topology,
                                      const Settings& settings)
-    : surface_(surface), topo_(topology), settings_(settings), construction_(Clock::now()),
-      depth_(surface_, topology.triangle_flipped), clustering_(surface_)
+    : surface_(surface), topo_(topology), settings_(settings), construction_(Clock::now()), clustering_(surface_),
+      depth_task_(settings.parallel, [this]() { depth(); })
   {
     // Typical energy of a vertex move, for tolerances.
     double edge_sum = 0;
@@ -294,7 +297,7 @@ public:
     for(Index v = 0; v < surface_.number_of_vertices(); ++v)
       if(!topo_.is_closed(topo_.component[v])) closed[refined_.vertex_node[v]] = 0;
     has_refined_ = true;
-    return move_nodes_inside(surface_, refined_.vertex_node, closed, depth_, normal_, 1e-9 * mean_edge_,
+    return move_nodes_inside(surface_, refined_.vertex_node, closed, depth(), normal_, 1e-9 * mean_edge_,
                              refined_.xyz);
   }
 
@@ -305,7 +308,7 @@ public:
   void slice_surface()
   {
     if(sliced_) return;
-    const Interior_depth& depth = depth_;
+    const Interior_depth& depth = this->depth();
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
                               [&depth](const double* p, double* q) { depth.closest_point(p, q); });
     slicing_has_input_topology_ = false;
@@ -329,13 +332,13 @@ public:
     std::vector<char> closed(surface_.number_of_vertices(), 0);
     for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
     if(has_refined_)
-      return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth_, settings_.parallel,
+      return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth(), settings_.parallel,
                                            refined_.vertex_node);
     std::vector<double> points(3 * G_.number_of_nodes());
     for(Index a = 0; a < G_.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
     converged_map_ = clustering_.labels();
-    return map_vertices_to_visible_nodes(surface_, closed, points, depth_, settings_.parallel, converged_map_);
+    return map_vertices_to_visible_nodes(surface_, closed, points, depth(), settings_.parallel, converged_map_);
   }
 
   /// Whether a refined skeleton has, per component, one connected piece with
@@ -406,7 +409,7 @@ public:
     std::vector<char> closed(G_.number_of_nodes(), 1);
     for(Index v = 0; v < surface_.number_of_vertices(); ++v)
       if(!topo_.is_closed(topo_.component[v])) closed[clustering_.label(v)] = 0;
-    return move_nodes_inside(surface_, clustering_.labels(), closed, depth_, normal_, 1e-9 * mean_edge_,
+    return move_nodes_inside(surface_, clustering_.labels(), closed, depth(), normal_, 1e-9 * mean_edge_,
                              node_points_);
   }
 
@@ -445,7 +448,7 @@ public:
     {
       const Component_topology& t = report.components[node_component[a]];
       if(t.vertices == 1) continue;
-      if(!t.closed || !depth_.is_strictly_inside(output_point(a))) { report.nodes_inside = false; break; }
+      if(!t.closed || !depth().is_strictly_inside(output_point(a))) { report.nodes_inside = false; break; }
     }
   }
 
@@ -671,10 +674,11 @@ private:
   // by simple moves only, so no cluster changes its topology.
   void cluster_surface()
   {
+    wait_for_depth();
     double clustering_time = 0, depth_time = 0;
     {
       Scoped_stopwatch watch(clustering_time);
-      Eccentric_acvd_energy energy(depth_, normal_, settings_.eccentricity_weight, 0.1,
+      Eccentric_acvd_energy energy(depth(), normal_, settings_.eccentricity_weight, 0.1,
                                    mean_weight_ * mean_edge_ * mean_edge_, settings_.parallel, &depth_time);
       clustering_.relax(energy, nullptr, true, surface_clustering_sweeps());
     }
@@ -846,12 +850,32 @@ private:
 
   using Clock = std::chrono::steady_clock;
 
+  // The depth structure (AABB tree, pseudo-normals), built once, by the
+  // first to ask: in parallel, a task started by the constructor builds it
+  // beside the first iterations, which only contract the graph; a caller
+  // that needs it earlier waits for that task, or builds it itself if the
+  // task has not started.
+  const Interior_depth& depth() const
+  {
+    std::call_once(depth_built_, [this]() { depth_.reset(new Interior_depth(surface_, topo_.triangle_flipped)); });
+    return *depth_;
+  }
+
+  // Waits for depth() where the iterations first need it, counted as
+  // initialisation.
+  void wait_for_depth()
+  {
+    Scoped_stopwatch watch(time_.initialisation);
+    depth();
+  }
+
   const Surface_graph& surface_;
   const Input_topology& topo_;
   Settings settings_;
-  Clock::time_point construction_;  // before depth_, whose tree is part of the initialisation
+  Clock::time_point construction_;
   Time_breakdown time_;
-  Interior_depth depth_;
+  mutable std::once_flag depth_built_;
+  mutable std::unique_ptr<Interior_depth> depth_;  // see depth()
   Lloyd_clustering clustering_;
   Skeleton_graph G_;
   CGAL::Random rng_;
@@ -873,6 +897,7 @@ private:
   bool slicing_has_input_topology_ = false;
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
   Callback callback_;
+  Concurrent_task depth_task_;  // last: it reads the members above, and is waited for first
 };
 
 } // namespace internal
