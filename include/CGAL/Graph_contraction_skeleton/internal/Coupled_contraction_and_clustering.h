@@ -177,14 +177,14 @@ public:
   /// alternate between another seed and a gentler contraction: at level
   /// attempt / 2, the part 1 - r of nodes an iteration may remove shrinks by
   /// 0.6 per level and the seed cap doubles. Retries are also careful: they
-  /// cluster the surface at every iteration, with the full 30 sweeps.
+  /// cluster the surface at every iteration.
   void restart(unsigned seed, unsigned attempt = 0)
   {
     const double level = double(attempt / 2);
     ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, level);
     seed_cap_ = settings_.initial_seed_count * std::pow(2., level);
     iteration_cap_ = settings_.maximum_number_of_iterations * (attempt / 2 + 1);
-    careful_ = attempt > 0;  // a stall is worth the full relaxation at every iteration
+    careful_ = attempt > 0;  // a stall is worth a relaxation at every iteration
     rng_ = CGAL::Random(seed);
     const std::size_t n = surface_.number_of_vertices();
     std::vector<Index> id(n);
@@ -692,14 +692,19 @@ private:
   }
 
   // A sweep moves a cluster boundary by one vertex at most, so clusters of
-  // s vertices, about sqrt(s) across, settle within a few times sqrt(s)
-  // sweeps: 2 sqrt(s) of them, at least 4, at most 30. A careful attempt
-  // always allows 30.
+  // s vertices, about sqrt(s) across, need a few times sqrt(s) sweeps to
+  // settle. They need not settle at every iteration: the next contraction
+  // regroups them, and the last iterations, with few large clusters, run
+  // the same number again. 2 sqrt(s) sweeps, at least 4 and at most 8 (also
+  // on a careful attempt). Measured on the quality benchmark, a cap of 8
+  // instead of 30 changed no refined skeleton, certified one more closed
+  // shape (CGAL's femur), and took a fifth off the time, a quarter on
+  // armadillo subdivided three times; 6 lost two certificates, and 30 on
+  // careful attempts lost femur's again (doc/quality_history.md).
   int surface_clustering_sweeps() const
   {
-    const int most = 30;
-    if(careful_) return most;
-    return int(std::min(double(most), std::max(4., std::ceil(2 * std::sqrt(vertices_per_cluster())))));
+    const double most = 8;
+    return int(std::min(most, std::max(4., std::ceil(2 * std::sqrt(vertices_per_cluster())))));
   }
 
   void rebuild_graph()
@@ -881,7 +886,7 @@ private:
   CGAL::Random rng_;
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iteration_cap_ = 100;          // of the current attempt
-  bool careful_ = false;                  // of the current attempt: a retry clusters fully
+  bool careful_ = false;                  // of the current attempt: a retry clusters at every iteration
   static constexpr double min_vertices_per_cluster_for_clustering = 30;
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
