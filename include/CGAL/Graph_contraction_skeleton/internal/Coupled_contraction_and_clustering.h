@@ -695,8 +695,8 @@ private:
   // s vertices, about sqrt(s) across, need a few times sqrt(s) sweeps to
   // settle. They need not settle at every iteration: the next contraction
   // regroups them, and the last iterations, with few large clusters, run
-  // the same number again. 2 sqrt(s) sweeps, at least 4 and at most 8 (also
-  // on a careful attempt). Measured on the quality benchmark, a cap of 8
+  // the same number again. 2 sqrt(s) sweeps, at least 4 and at most 8; a
+  // careful attempt always allows 8. Measured on the quality benchmark, a cap of 8
   // instead of 30 changed no refined skeleton, certified one more closed
   // shape (CGAL's femur), and took a fifth off the time, a quarter on
   // armadillo subdivided three times; 6 lost two certificates, and 30 on
@@ -704,6 +704,7 @@ private:
   int surface_clustering_sweeps() const
   {
     const double most = 8;
+    if(careful_) return int(most);
     return int(std::min(most, std::max(4., std::ceil(2 * std::sqrt(vertices_per_cluster())))));
   }
 
