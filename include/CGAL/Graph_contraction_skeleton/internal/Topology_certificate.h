@@ -53,13 +53,21 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   const std::size_t ne = g.edge_ends.size();
   std::vector<long> chi(k, 0);
   for(Index v = 0; v < n; ++v) ++chi[label[v]];
-  for(const auto& e : g.edge_ends)
-    if(label[e[0]] == label[e[1]]) --chi[label[e[0]]];
-  // Element 2e is edge e seen from its first endpoint's cluster, 2e + 1 from
-  // the other's; only cut edges' elements are used.
-  auto element = [&](Index e, Index from) { return 2 * e + (from == g.edge_ends[e][0] ? 0 : 1); };
-  Union_find boundary(2 * ne);
-  Union_find contact(ne);  // cut edges of one pair, joined along their common boundary
+  // Cut edges (ends in two clusters) are numbered apart: only they enter
+  // the union-finds below, and with large clusters they are few.
+  std::vector<Index> cut(ne, no_index);
+  Index cuts = 0;
+  for(Index e = 0; e < ne; ++e)
+  {
+    const Index a = label[g.edge_ends[e][0]], b = label[g.edge_ends[e][1]];
+    if(a == b) --chi[a];
+    else cut[e] = cuts++;
+  }
+  // Element 2i is cut edge i seen from its first endpoint's cluster, 2i + 1
+  // from the other's.
+  auto element = [&](Index e, Index from) { return 2 * cut[e] + (from == g.edge_ends[e][0] ? 0 : 1); };
+  Union_find boundary(2 * std::size_t(cuts));
+  Union_find contact(cuts);  // cut edges of one pair, joined along their common boundary
   std::vector<char> touches_border(k, 0);
   for(Index v = 0; v < n; ++v)
     if(g.link[v] != Link_kind::cycle) touches_border[label[v]] = 1;
@@ -73,7 +81,7 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
     {
       // Two labels: the face's two cut edges are one stretch of contact.
       const int odd = l[0] == l[1] ? 2 : (l[1] == l[2] ? 0 : 1);
-      contact.unite(fe[odd], fe[(odd + 2) % 3]);
+      contact.unite(cut[fe[odd]], cut[fe[(odd + 2) % 3]]);
     }
     for(int c = 0; c < 3; ++c)
     {
@@ -91,11 +99,12 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   std::vector<std::array<Index, 2> > pairs;
   for(Index e = 0; e < ne; ++e)
   {
+    const Index i = cut[e];
+    if(i == no_index) continue;
     const Index u = g.edge_ends[e][0], w = g.edge_ends[e][1];
-    if(label[u] == label[w]) continue;
-    if(boundary.find(2 * e) == 2 * e) ++loops[label[u]];
-    if(boundary.find(2 * e + 1) == 2 * e + 1) ++loops[label[w]];
-    if(contact.find(e) == e) pairs.push_back({std::min(label[u], label[w]), std::max(label[u], label[w])});
+    if(boundary.find(2 * i) == 2 * i) ++loops[label[u]];
+    if(boundary.find(2 * i + 1) == 2 * i + 1) ++loops[label[w]];
+    if(contact.find(i) == i) pairs.push_back({std::min(label[u], label[w]), std::max(label[u], label[w])});
   }
   Region_topology out;
   out.genus.assign(k, 0);
@@ -106,7 +115,7 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
     if(pairs[i] == pairs[i - 1] && (out.multi_contact.empty() || out.multi_contact.back() != pairs[i]))
       out.multi_contact.push_back(pairs[i]);
   if(out.multi_contact.empty()) return out;
-  std::vector<Index> stretch(ne, no_index);
+  std::vector<Index> stretch(cuts, no_index);
   std::vector<Index> stretches_of_pair(out.multi_contact.size(), 0);
   for(Index e = 0; e < ne; ++e)
   {
@@ -117,7 +126,7 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
     auto it = std::lower_bound(out.multi_contact.begin(), out.multi_contact.end(), key);
     if(it == out.multi_contact.end() || *it != key) continue;
     const Index pair_index = Index(it - out.multi_contact.begin());
-    const Index r = contact.find(e);
+    const Index r = contact.find(cut[e]);
     if(stretch[r] == no_index) stretch[r] = stretches_of_pair[pair_index]++;
     const Index in_first = a == key[0] ? u : w;
     const Index in_second = in_first == u ? w : u;

@@ -7,6 +7,8 @@
 //    `parallel` set, the range is split among TBB's threads; otherwise it
 //    runs in order;
 //  - a parallel sort of elements that have no distinct equivalent ones;
+//  - a loop whose iterations append to a list, in fixed chunks
+//    (parallel_collect);
 //  - one task that reads nothing the caller writes meanwhile, run on
 //    another thread while the caller goes on (Concurrent_task).
 // Each computes the same thing whatever the threads, so the result does not
@@ -28,6 +30,7 @@
 #include <exception>
 #include <functional>
 #include <memory>
+#include <vector>
 
 namespace CGAL {
 namespace Graph_contraction_skeleton {
@@ -69,6 +72,25 @@ void sort(RandomAccessIterator begin, RandomAccessIterator end, bool parallel)
   (void)parallel;
 #endif
   std::sort(begin, end);
+}
+
+/// What `f(i, out)` appends to `out` for every i in [0, n), concatenated in
+/// the order of i: the ranges are cut into a fixed number of chunks, each
+/// with its own vector, so the sequence is the same whatever the threads.
+template <class T, class F>
+std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
+{
+  const std::size_t chunks = 64;
+  std::vector<std::vector<T> > parts(chunks);
+  parallel_for(chunks, parallel, 1, [&](std::size_t c) {
+    for(std::size_t i = c * n / chunks, end = (c + 1) * n / chunks; i < end; ++i) f(i, parts[c]);
+  });
+  std::size_t total = 0;
+  for(const auto& p : parts) total += p.size();
+  std::vector<T> out;
+  out.reserve(total);
+  for(const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
 }
 
 /// Starts `task` on another thread when `concurrent` is set and TBB is
