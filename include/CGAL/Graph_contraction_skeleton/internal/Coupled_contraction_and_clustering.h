@@ -297,8 +297,20 @@ public:
     for(Index v = 0; v < surface_.number_of_vertices(); ++v)
       if(!topo_.is_closed(topo_.component[v])) closed[refined_.vertex_node[v]] = 0;
     has_refined_ = true;
-    return move_nodes_inside(surface_, refined_.vertex_node, closed, depth(), normal_, 1e-9 * mean_edge_,
-                             refined_.xyz);
+    const std::size_t moved = move_nodes_inside(surface_, refined_.vertex_node, closed, depth(), normal_,
+                                                1e-9 * mean_edge_, refined_.xyz);
+    std::vector<Index> moved_nodes;
+    for(Index a = 0; a < refined_.number_of_nodes(); ++a)
+      for(int j = 0; j < 3; ++j)
+        if(refined_.xyz[3 * std::size_t(a) + j] != slicing_.xyz[3 * std::size_t(a) + j])
+        {
+          moved_nodes.push_back(a);
+          break;
+        }
+    refined_visibility_ = slicing_visibility_;
+    update_node_visibility(refined_visibility_, moved_nodes, surface_, closed_vertices(), refined_.xyz, depth(),
+                           refined_.vertex_node);
+    return moved;
   }
 
   /// The slicing, made once: from the source rings, else from the extreme
@@ -318,7 +330,20 @@ public:
       slicing_ = slicing.slice(settings_.node_spacing, edges_per_band[attempt / 2], attempt % 2 == 1);
       slicing_has_input_topology_ = has_input_topology(slicing_);
     }
+    // The visibility tests of the visible mapping, ahead of time, beside
+    // the iterations when parallel; refine() redoes those of the nodes it
+    // moves inside.
+    if(slicing_has_input_topology_)
+      slicing_visibility_ = node_visibility(surface_, closed_vertices(), slicing_.xyz, depth, settings_.parallel,
+                                            slicing_.vertex_node);
     sliced_ = true;
+  }
+
+  std::vector<char> closed_vertices() const
+  {
+    std::vector<char> closed(surface_.number_of_vertices(), 0);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
+    return closed;
   }
 
   /// The refined map made reliable (visible_mapping.h): a vertex that does
@@ -329,11 +354,10 @@ public:
   /// clusters) is remapped in a copy, `converged_map_`.
   std::size_t map_to_visible_nodes()
   {
-    std::vector<char> closed(surface_.number_of_vertices(), 0);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
+    const std::vector<char> closed = closed_vertices();
     if(has_refined_)
       return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth(), settings_.parallel,
-                                           refined_.vertex_node);
+                                           refined_.vertex_node, &refined_visibility_);
     std::vector<double> points(3 * G_.number_of_nodes());
     for(Index a = 0; a < G_.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
@@ -901,6 +925,8 @@ private:
   Refined_skeleton slicing_;              // slice_surface()'s result, once sliced_
   bool sliced_ = false;
   bool slicing_has_input_topology_ = false;
+  Node_visibility slicing_visibility_;  // of slicing_'s nodes, if it has the input topology
+  Node_visibility refined_visibility_;  // the same, after refine() moved nodes inside
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
   Callback callback_;
   Concurrent_task depth_task_;  // last: it reads the members above, and is waited for first

@@ -25,6 +25,110 @@ namespace CGAL {
 namespace Graph_contraction_skeleton {
 namespace internal {
 
+/// Where map_vertices_to_visible_nodes() starts from: which nodes are
+/// strictly inside the shape, and which vertices `v` with `closed_vertex[v]`
+/// do not see their node `label[v]` (Interior_depth::sees()). One segment
+/// query per vertex, in parallel when asked: the costly part, which the
+/// caller may make ahead of time (beside other work) and pass on.
+/// Also, for every blind vertex, whether it sees the nodes of the clusters
+/// of its neighbours (those the reassignment tries first).
+struct Node_visibility
+{
+  std::vector<char> inside;  ///< per node
+  std::vector<char> blind;   ///< per vertex
+
+  /// Blind vertex v's entries are [first[v], first[v + 1]) of `node` and
+  /// `seen`: a neighbouring cluster's node and whether v sees it.
+  std::vector<std::size_t> first;
+  std::vector<Index> node;
+  std::vector<char> seen;
+
+  /// Whether v sees node a, if recorded: 1 or 0; else -1 (also for an
+  /// entry marked unknown, 2).
+  int recorded(Index v, Index a) const
+  {
+    if(first.empty()) return -1;
+    for(std::size_t i = first[v]; i < first[v + 1]; ++i)
+      if(node[i] == a) return seen[i] == 2 ? -1 : seen[i];
+    return -1;
+  }
+};
+
+inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
+                                       const std::vector<double>& points, const Interior_depth& depth,
+                                       bool parallel, const std::vector<Index>& label)
+{
+  const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
+  Node_visibility out;
+  out.inside.assign(nn, 0);
+  out.blind.assign(n, 0);
+  if(nn == 0 || depth.empty()) return out;
+  parallel_for(nn, parallel, 64, [&](std::size_t a) { out.inside[a] = depth.is_strictly_inside(&points[3 * a]); });
+  parallel_for(n, parallel, 256, [&](std::size_t v) {
+    const Index a = label[v];
+    out.blind[v] = closed_vertex[v] && a < nn &&
+                   !(out.inside[a] && depth.sees(&points[3 * std::size_t(a)], Index(v), g.point(Index(v))));
+  });
+  // The neighbouring clusters' nodes (inside, other than the own) of every
+  // blind vertex, and whether it sees them.
+  auto for_each_candidate = [&](Index v, auto&& f) {
+    const Index* b = g.neighbours_begin(v);
+    for(const Index* q = b; q != g.neighbours_end(v); ++q)
+    {
+      const Index a = label[*q];
+      if(a == label[v] || a >= nn || !out.inside[a]) continue;
+      bool listed = false;
+      for(const Index* r = b; r != q && !listed; ++r) listed = label[*r] == a;
+      if(!listed) f(a);
+    }
+  };
+  out.first.assign(n + 1, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    std::size_t count = 0;
+    if(out.blind[v]) for_each_candidate(v, [&](Index) { ++count; });
+    out.first[v + 1] = out.first[v] + count;
+  }
+  out.node.resize(out.first[n]);
+  out.seen.resize(out.first[n]);
+  parallel_for(n, parallel, 256, [&](std::size_t v) {
+    if(!out.blind[v]) return;
+    std::size_t i = out.first[v];
+    for_each_candidate(Index(v), [&](Index a) {
+      out.node[i] = a;
+      out.seen[i] = depth.sees(&points[3 * std::size_t(a)], Index(v), g.point(Index(v)));
+      ++i;
+    });
+  });
+  return out;
+}
+
+/// Brings `vis`, made by node_visibility() for the same labels, up to date
+/// after the nodes `moved` changed position (now `points`): their
+/// insideness and their vertices' blindness are tested again, and what was
+/// recorded of them is forgotten.
+inline void update_node_visibility(Node_visibility& vis, const std::vector<Index>& moved, const Surface_graph& g,
+                                   const std::vector<char>& closed_vertex, const std::vector<double>& points,
+                                   const Interior_depth& depth, const std::vector<Index>& label)
+{
+  const std::size_t nn = points.size() / 3;
+  if(moved.empty() || vis.inside.size() != nn) return;
+  std::vector<char> is_moved(nn, 0);
+  for(Index a : moved)
+  {
+    is_moved[a] = 1;
+    vis.inside[a] = depth.is_strictly_inside(&points[3 * std::size_t(a)]);
+  }
+  for(Index v = 0; v < g.number_of_vertices(); ++v)
+  {
+    const Index a = label[v];
+    if(a < nn && is_moved[a])
+      vis.blind[v] = closed_vertex[v] && !(vis.inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v)));
+  }
+  for(std::size_t i = 0; i < vis.node.size(); ++i)
+    if(is_moved[vis.node[i]]) vis.seen[i] = 2;
+}
+
 /// Reassigns vertices `v` with `closed_vertex[v]` that do not see their node
 /// `label[v]` (Interior_depth::sees()) to the cluster of a surface neighbour
 /// whose node (strictly inside; `points`, 3 per node) they see, nearest node
@@ -32,22 +136,30 @@ namespace internal {
 /// (each is one run of v's link, as for the Lloyd moves). Sweeps in vertex
 /// order until no vertex moves: a fold is taken over from its rim inwards.
 /// Vertices that see no such node keep theirs. Sequential apart from the
-/// first visibility test of every vertex, so the result does not depend on
-/// `parallel`. Returns the number of vertices reassigned.
+/// first visibility test of every vertex (node_visibility(), or `known` if
+/// given: it must be that of these points and labels), so the result does
+/// not depend on `parallel`. Returns the number of vertices reassigned.
 inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const std::vector<char>& closed_vertex,
                                                  const std::vector<double>& points, const Interior_depth& depth,
-                                                 bool parallel, std::vector<Index>& label)
+                                                 bool parallel, std::vector<Index>& label,
+                                                 const Node_visibility* known = nullptr)
 {
   const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
   if(nn == 0 || depth.empty()) return 0;
-  std::vector<char> inside(nn, 0);
-  parallel_for(nn, parallel, 64, [&](std::size_t a) { inside[a] = depth.is_strictly_inside(&points[3 * a]); });
-  auto sees = [&](Index v, Index a) { return inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v)); };
+  Node_visibility computed;
+  if(known == nullptr || known->inside.size() != nn || known->blind.size() != n)
+  {
+    computed = node_visibility(g, closed_vertex, points, depth, parallel, label);
+    known = &computed;
+  }
+  const std::vector<char>& inside = known->inside;
+  const std::vector<char>& blind = known->blind;
+  auto sees = [&](Index v, Index a) {
+    if(!inside[a]) return false;
+    const int r = known->recorded(v, a);
+    return r >= 0 ? r == 1 : depth.sees(&points[3 * std::size_t(a)], v, g.point(v));
+  };
 
-  std::vector<char> blind(n, 0);
-  parallel_for(n, parallel, 256, [&](std::size_t v) {
-    blind[v] = closed_vertex[v] && label[v] < nn && !sees(Index(v), label[v]);
-  });
   std::vector<Index> pending;
   for(Index v = 0; v < n; ++v)
     if(blind[v]) pending.push_back(v);
