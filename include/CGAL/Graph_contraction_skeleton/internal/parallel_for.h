@@ -24,6 +24,7 @@
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 #include <tbb/parallel_sort.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #endif
 
@@ -44,8 +45,12 @@ void parallel_for(std::size_t n, bool parallel, std::size_t grain, const F& f)
 #ifdef CGAL_LINKED_WITH_TBB
   if(parallel && n > grain)
   {
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&f](const tbb::blocked_range<std::size_t>& r) {
-      for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+    // Isolated: a thread waiting for this loop's pieces takes no other
+    // work, so the caller never picks up a Concurrent_task here.
+    tbb::this_task_arena::isolate([&f, n, grain]() {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, grain), [&f](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
     });
     return;
   }
@@ -65,7 +70,7 @@ void sort(RandomAccessIterator begin, RandomAccessIterator end, bool parallel)
 #ifdef CGAL_LINKED_WITH_TBB
   if(parallel && end - begin > 10000)
   {
-    tbb::parallel_sort(begin, end);
+    tbb::this_task_arena::isolate([&]() { tbb::parallel_sort(begin, end); });  // as in parallel_for
     return;
   }
 #else
@@ -95,7 +100,9 @@ std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
 
 /// Starts `task` on another thread when `concurrent` is set and TBB is
 /// there, and waits for it in wait() or, at the latest, in the destructor
-/// (so that it never outlives what it reads). Otherwise it does not run at
+/// (so that it never outlives what it reads). A TBB worker takes it when
+/// free; the caller's own parallel loops are isolated (parallel_for, sort),
+/// so the caller runs it only in wait(), when no worker has started it. Otherwise it does not run at
 /// all: the caller runs the work itself where it needs it. The task must
 /// read nothing that the caller writes before wait().
 class Concurrent_task
