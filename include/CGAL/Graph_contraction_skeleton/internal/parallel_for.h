@@ -28,7 +28,6 @@
 #include <tbb/task_group.h>
 #endif
 
-#include <exception>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -102,9 +101,10 @@ std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
 /// there, and waits for it in wait() or, at the latest, in the destructor
 /// (so that it never outlives what it reads). A TBB worker takes it when
 /// free; the caller's own parallel loops are isolated (parallel_for, sort),
-/// so the caller runs it only in wait(), when no worker has started it. Otherwise it does not run at
-/// all: the caller runs the work itself where it needs it. The task must
-/// read nothing that the caller writes before wait().
+/// so the caller runs it only in wait(), when no worker has started it.
+/// Without `concurrent` or TBB the task does not run at all: the caller
+/// does the work itself where it needs it. The task must read nothing that
+/// the caller writes before wait().
 class Concurrent_task
 {
 public:
