@@ -339,11 +339,15 @@ public:
     sliced_ = true;
   }
 
-  std::vector<char> closed_vertices() const
+  /// Per vertex, whether its component is closed: made once, by the first
+  /// to ask (the slicing's task or the caller; std::call_once).
+  const std::vector<char>& closed_vertices() const
   {
-    std::vector<char> closed(surface_.number_of_vertices(), 0);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed[v] = topo_.is_closed(topo_.component[v]);
-    return closed;
+    std::call_once(closed_made_, [this]() {
+      closed_vertex_.assign(surface_.number_of_vertices(), 0);
+      for(Index v = 0; v < surface_.number_of_vertices(); ++v) closed_vertex_[v] = topo_.is_closed(topo_.component[v]);
+    });
+    return closed_vertex_;
   }
 
   /// The refined map made reliable (visible_mapping.h): a vertex that does
@@ -354,7 +358,7 @@ public:
   /// clusters) is remapped in a copy, `converged_map_`.
   std::size_t map_to_visible_nodes()
   {
-    const std::vector<char> closed = closed_vertices();
+    const std::vector<char>& closed = closed_vertices();
     if(has_refined_)
       return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth(), settings_.parallel,
                                            refined_.vertex_node, &refined_visibility_);
@@ -927,6 +931,8 @@ private:
   bool slicing_has_input_topology_ = false;
   Node_visibility slicing_visibility_;  // of slicing_'s nodes, if it has the input topology
   Node_visibility refined_visibility_;  // the same, after refine() moved nodes inside
+  mutable std::once_flag closed_made_;
+  mutable std::vector<char> closed_vertex_;  // see closed_vertices()
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
   Callback callback_;
   Concurrent_task depth_task_;  // last: it reads the members above, and is waited for first
