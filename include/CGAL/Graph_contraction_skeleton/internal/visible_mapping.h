@@ -54,6 +54,35 @@ struct Node_visibility
   }
 };
 
+/// Calls `f(a)` once for every node `a` of a cluster of v's neighbours
+/// other than v's own, inside the shape (`inside`, per node), in the order
+/// the neighbours first show it.
+template <class F>
+void for_each_neighbouring_node(const Surface_graph& g, const std::vector<Index>& label,
+                                const std::vector<char>& inside, Index v, const F& f)
+{
+  const std::size_t nn = inside.size();
+  const Index* b = g.neighbours_begin(v);
+  for(const Index* q = b; q != g.neighbours_end(v); ++q)
+  {
+    const Index a = label[*q];
+    if(a == label[v] || a >= nn || !inside[a]) continue;
+    bool listed = false;
+    for(const Index* r = b; r != q && !listed; ++r) listed = label[*r] == a;
+    if(!listed) f(a);
+  }
+}
+
+/// Whether vertex v (of a closed component) does not see its node.
+inline bool is_blind(const Surface_graph& g, const std::vector<char>& closed_vertex,
+                     const std::vector<double>& points, const Interior_depth& depth,
+                     const std::vector<char>& inside, const std::vector<Index>& label, Index v)
+{
+  const Index a = label[v];
+  return closed_vertex[v] && a < inside.size() &&
+         !(inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v)));
+}
+
 inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
                                        const std::vector<double>& points, const Interior_depth& depth,
                                        bool parallel, const std::vector<Index>& label)
@@ -65,23 +94,11 @@ inline Node_visibility node_visibility(const Surface_graph& g, const std::vector
   if(nn == 0 || depth.empty()) return out;
   parallel_for(nn, parallel, 64, [&](std::size_t a) { out.inside[a] = depth.is_strictly_inside(&points[3 * a]); });
   parallel_for(n, parallel, 256, [&](std::size_t v) {
-    const Index a = label[v];
-    out.blind[v] = closed_vertex[v] && a < nn &&
-                   !(out.inside[a] && depth.sees(&points[3 * std::size_t(a)], Index(v), g.point(Index(v))));
+    out.blind[v] = is_blind(g, closed_vertex, points, depth, out.inside, label, Index(v));
   });
-  // The neighbouring clusters' nodes (inside, other than the own) of every
-  // blind vertex, and whether it sees them.
-  auto for_each_candidate = [&](Index v, auto&& f) {
-    const Index* b = g.neighbours_begin(v);
-    for(const Index* q = b; q != g.neighbours_end(v); ++q)
-    {
-      const Index a = label[*q];
-      if(a == label[v] || a >= nn || !out.inside[a]) continue;
-      bool listed = false;
-      for(const Index* r = b; r != q && !listed; ++r) listed = label[*r] == a;
-      if(!listed) f(a);
-    }
-  };
+  // The neighbouring clusters' nodes of every blind vertex, and whether it
+  // sees them.
+  auto for_each_candidate = [&](Index v, auto&& f) { for_each_neighbouring_node(g, label, out.inside, v, f); };
   out.first.assign(n + 1, 0);
   for(Index v = 0; v < n; ++v)
   {
@@ -120,11 +137,7 @@ inline void update_node_visibility(Node_visibility& vis, const std::vector<Index
     vis.inside[a] = depth.is_strictly_inside(&points[3 * std::size_t(a)]);
   }
   for(Index v = 0; v < g.number_of_vertices(); ++v)
-  {
-    const Index a = label[v];
-    if(a < nn && is_moved[a])
-      vis.blind[v] = closed_vertex[v] && !(vis.inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v)));
-  }
+    if(label[v] < nn && is_moved[label[v]]) vis.blind[v] = is_blind(g, closed_vertex, points, depth, vis.inside, label, v);
   for(std::size_t i = 0; i < vis.node.size(); ++i)
     if(is_moved[vis.node[i]]) vis.seen[i] = 2;
 }
@@ -181,16 +194,10 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
       const Index own = label[v];
       const double* p = g.point(v);
       near.clear();
-      for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
-      {
-        const Index a = label[*q];
-        if(a == own || a >= nn || !inside[a]) continue;
-        bool listed = false;
-        for(const auto& c : near) listed = listed || c.second == a;
-        if(listed) continue;
+      for_each_neighbouring_node(g, label, inside, v, [&](Index a) {
         const double* x = &points[3 * std::size_t(a)];
         near.emplace_back((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]), a);
-      }
+      });
       std::sort(near.begin(), near.end());
       bool moved = false;
       for(const auto& c : near)
