@@ -492,26 +492,25 @@ private:
   /// and the radius of its cap's inscribed ball. An end whose cap's centre
   /// lies within that radius of the skeleton's segments from the junction
   /// to its other neighbours is a tongue along a tube: 0. Negative where it
-  /// does not apply (the neighbour is not a junction, or no start point is
-  /// inside the shape).
+  /// does not apply (the neighbour is not a junction, no start point is
+  /// inside the shape, or the end has fewer than three vertices).
   class End_protrusion
   {
   public:
     explicit End_protrusion(const Level_set_slicing& s)
       : s_(s), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
-        centre_state_(s.k_, 0), node_inside_(s.k_, 0)
+        centre_state_(s.k_, 0), node_inside_(s.k_, 0), members_(s.k_, 0.)
     {
-      std::vector<double> members(s.k_, 0.);
       for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
       {
         const Index c = s.label_[v];
         if(tip_[c] == no_index || s.value_[v] > s.value_[tip_[c]]) tip_[c] = v;
         r_max_[c] = std::max(r_max_[c], s.radius_[v]);
         for(int j = 0; j < 3; ++j) centroid_[3 * c + j] += s.g_.point(v)[j];
-        members[c] += 1;
+        members_[c] += 1;
       }
       for(Index c = 0; c < s.k_; ++c)
-        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] /= std::max(1., members[c]);
+        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] /= std::max(1., members_[c]);
     }
 
     /// End `c` (one neighbour).
@@ -525,7 +524,9 @@ private:
     double of(Index c, double J[3], double& r_arm, Index& tip) const
     {
       const Index b = *s_.adj_begin(c);
-      if(s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
+      // One or two vertices (a spike, the corner of a sliver) are no cap,
+      // whatever their radius says.
+      if(members_[c] < 3 || s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
       const Refined_skeleton& nodes_ = nodes();
       r_arm = r_max_[c];
       if(node_inside(c)) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
@@ -613,6 +614,7 @@ private:
     std::vector<double> r_max_, centroid_;
     mutable std::vector<double> centre_;
     mutable std::vector<char> centre_state_, node_inside_;
+    std::vector<double> members_;  // vertices per piece
   };
 
   /// A short arm can lie wholly inside the band of the junction it leaves,
