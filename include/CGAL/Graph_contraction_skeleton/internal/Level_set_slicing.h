@@ -10,9 +10,10 @@
 //
 //  1. per component, the root is the vertex farthest (on the surface) from
 //     an arbitrary one: the end of a longest part (prepare());
-//  2. a first distance from the root, cut into thin bands, gives rings and
-//     the local radius of every vertex: its ring's RMS radius, at most twice
-//     the depth of the ring's centre, carried along tubes into their caps;
+//  2. a first distance from the root, cut into thin bands (two edges wide,
+//     wider on a fine mesh whose relief tangles them), gives rings and the
+//     local radius of every vertex: its ring's RMS radius, at most twice the
+//     depth of the ring's centre, carried along tubes into their caps;
 //  3. a second distance, from the middle ring of the longest chain of rings
 //     (or from the root: slice(..., from_tip)), with edges weighted by one
 //     over the local radius and smoothed, is cut into bands `spacing` wide
@@ -91,11 +92,26 @@ public:
     find_roots();
     std::vector<double> d(n);
     dijkstra(std::vector<double>(), d);
-    const double thin = 2 * mean_edge_;
-    std::vector<long> band(n);
-    for(Index v = 0; v < n; ++v) band[v] = long(std::floor(d[v] / thin));
-    pieces_of(band);
-    band_ = band;
+    // Two edges wide, on a fine mesh, the thin bands resolve the surface's
+    // relief (a scan's bumps, a shell's plates) rather than its parts: they
+    // tangle into many small pieces with three or more neighbours, whose
+    // number collapses when the width doubles (armadillo subdivided three
+    // times: 603, then 26; subdivided once: 71, then 14). Where the bands
+    // follow the parts it barely changes (their junctions). So the width
+    // doubles while that number falls by more than half, and while it stays
+    // under a quarter of the median radius: wider, the bands would measure
+    // the thin parts' radii too large (a coarse mesh keeps two edges).
+    double thin = 2 * mean_edge_;
+    std::size_t junctions = thin_bands(d, thin);
+    const double typical = median_radius(rms_radius());
+    for(int doubling = 0; doubling < 4 && junctions > 0 && 2 * thin <= 0.25 * typical; ++doubling)
+    {
+      const std::size_t wider = thin_bands(d, 2 * thin);
+      if(2 * wider >= junctions) break;
+      thin *= 2;
+      junctions = wider;
+    }
+    thin_bands(d, thin);
     const std::vector<double> piece_radius = thickness(rms_radius(), thin);
     ring_radius_.resize(n);
     local_edge_.resize(n);
@@ -160,6 +176,29 @@ private:
   {
     const double *p = g_.point(a), *q = g_.point(b);
     return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  }
+
+  /// Cuts `d` into bands `width` wide and their pieces (with their
+  /// adjacency); returns the number of pieces with three or more neighbours.
+  std::size_t thin_bands(const std::vector<double>& d, double width)
+  {
+    band_.resize(d.size());
+    for(Index v = 0; v < d.size(); ++v) band_[v] = long(std::floor(d[v] / width));
+    pieces_of(band_);
+    adjacency();
+    std::size_t junctions = 0;
+    for(Index c = 0; c < k_; ++c) junctions += degree(c) >= 3;
+    return junctions;
+  }
+
+  /// The median over the vertices of their piece's `radius`.
+  double median_radius(const std::vector<double>& radius) const
+  {
+    std::vector<double> r(g_.number_of_vertices());
+    for(Index v = 0; v < r.size(); ++v) r[v] = radius[label_[v]];
+    if(r.empty()) return 0;
+    std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
+    return r[r.size() / 2];
   }
 
   /// Distance from the roots along mesh edges, each edge's length divided by
@@ -351,16 +390,16 @@ private:
     return out;
   }
 
-  /// The thickness at each thin ring: the largest radius of the rings within
-  /// two of their radii of it along a chain of rings, so that the small
-  /// rings of a cap near its tip count with the radius of the tube they end.
-  /// Only rings (pieces with two neighbours) pass radii on; a piece where
-  /// the rings split or merge (a junction, whose RMS radius spans its arms)
-  /// takes at most the median radius of its neighbours (the smallest made
-  /// the bands at junctions so narrow that they fell apart).
+  /// The thickness at each thin ring (the pieces of thin_bands()): the
+  /// largest radius of the rings within two of their radii of it along a
+  /// chain of rings, so that the small rings of a cap near its tip count
+  /// with the radius of the tube they end. Only rings (pieces with two
+  /// neighbours) pass radii on; a piece where the rings split or merge (a
+  /// junction, whose RMS radius spans its arms) takes at most the median
+  /// radius of its neighbours (the smallest made the bands at junctions so
+  /// narrow that they fell apart).
   std::vector<double> thickness(const std::vector<double>& ring_radius, double thin)
   {
-    adjacency();
     std::vector<double> out(ring_radius);
     std::vector<Index> hops(k_, no_index), frontier, next, touched;
     for(Index q = 0; q < k_; ++q)
