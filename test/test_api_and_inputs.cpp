@@ -7,12 +7,14 @@
 
 #include "generated_shapes.h"
 #include "skeleton_checks.h"
+#include "../tools/plain_off_reader.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
 #include <CGAL/Polyhedron_3.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
+#include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
@@ -386,6 +388,59 @@ BOOST_AUTO_TEST_CASE(write_tool_inputs)
   std::ofstream bad(std::string(GCS_TOOL_INPUTS) + "/bowtie.off");
   bad << "OFF\n7 8 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n-1 0 0\n0 -1 0\n0 0 -1\n"
          "3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n3 0 5 4\n3 0 4 6\n3 0 6 5\n3 4 5 6\n";
+}
+
+// The tool's fast OFF reader (tools/plain_off_reader.h) gives what CGAL's
+// reader gives on the files it takes, and declines every other form, which
+// the tool then hands to CGAL.
+BOOST_AUTO_TEST_CASE(plain_off_reader_agrees_with_cgal_or_declines)
+{
+  using Point = EPICK::Point_3;
+  using Polygons = std::vector<std::vector<std::size_t> >;
+  const std::string dir = std::string(GCS_TOOL_INPUTS) + "/";
+  auto compare = [&](const std::string& name, const std::string& text, bool taken) {
+    const std::string path = dir + name;
+    std::ofstream(path, std::ios::binary) << text;
+    std::vector<Point> fast, cgal;
+    Polygons fast_polygons, cgal_polygons;
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST(plain_off::read(path, fast, fast_polygons) == taken);
+      if(!taken)
+      {
+        BOOST_TEST(fast.empty());
+        BOOST_TEST(fast_polygons.empty());
+        return;
+      }
+      BOOST_TEST_REQUIRE(CGAL::IO::read_polygon_soup(path, cgal, cgal_polygons, CGAL::parameters::verbose(false)));
+      BOOST_TEST((fast == cgal));
+      BOOST_TEST((fast_polygons == cgal_polygons));
+    }
+  };
+  const std::string body = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
+  compare("plain.off", "OFF\n4 4 6\n" + body, true);
+  compare("comments.off", "# made by hand\nOFF # header\n\n4 4 0 # edges unused\n"
+                          "0.5 -1e-3 .25 # a vertex\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n4 1 2 3 0\n",
+          true);
+  compare("crlf.off", "OFF\r\n4 4 0\r\n0 0 0\r\n1 0 0\r\n0 1 0\r\n0 0 1\r\n3 0 2 1\r\n3 0 1 3\r\n"
+                      "3 0 3 2\r\n3 1 2 3\r\n",
+          true);
+  compare("precise.off", "OFF\n4 4 0\n0.10000000000000001 4.9406564584124654e-300 -2.2250738585072014e-308\n"
+                         "123456789.123456789 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n",
+          true);
+  compare("two_counts.off", "OFF\n4 4\n" + body, false);
+  compare("plus_sign.off", "OFF\n4 4 0\n+1 0 0\n" + body.substr(6), false);
+  compare("counts_on_header.off", "OFF 4 4 0\n" + body, false);
+  compare("colours.off", "COFF\n4 4 0\n" + body, false);
+  compare("vertex_colour.off", "OFF\n4 4 0\n0 0 0 255 0 0\n" + body.substr(6), false);
+  compare("trailing_blank_line.off", "OFF\n4 4 0\n" + body + "\n", true);
+  compare("face_colour.off", "OFF\n1 1 0\n0 0 0\n3 0 0 0 1 0 0\n", false);
+  compare("not_finite.off", "OFF\n4 4 0\nnan 0 0\n" + body.substr(6), false);
+  compare("two_vertex_face.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n2 0 1\n", false);
+  compare("negative_index.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 -1 2\n", false);
+  compare("truncated.off", "OFF\n4 4 0\n0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n", false);
+  compare("binary.off", std::string("OFF BINARY\n") + std::string(12, '\0'), false);
+  compare("empty.off", "", false);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -26,6 +26,8 @@
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
 
+#include "plain_off_reader.h"
+
 #include <boost/graph/connected_components.hpp>
 #include <boost/property_map/property_map.hpp>
 
@@ -35,6 +37,7 @@
 #include <tbb/global_control.h>
 #endif
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -233,7 +236,14 @@ Mesh read_mesh(const std::string& file)
   }
   std::vector<Point> points;
   std::vector<std::vector<std::size_t> > polygons;
-  if(!CGAL::IO::read_polygon_soup(file, points, polygons, CGAL::parameters::verbose(false)))
+  // A plain ASCII OFF file is parsed by plain_off_reader.h (0.6 s instead of
+  // CGAL's 4.2 s on 1.66M vertices); any other file, and any OFF file it
+  // declines, by CGAL.
+  const std::size_t dot = file.find_last_of('.');
+  std::string extension = dot == std::string::npos ? std::string() : file.substr(dot + 1);
+  for(char& ch : extension) ch = char(std::tolower(static_cast<unsigned char>(ch)));
+  if(!(extension == "off" && plain_off::read(file, points, polygons)) &&
+     !CGAL::IO::read_polygon_soup(file, points, polygons, CGAL::parameters::verbose(false)))
     fail("cannot read '" + file + "' as a mesh (supported: .off, .obj, .ply, .stl)");
   Mesh mesh;
   mesh.reserve(Mesh::size_type(points.size()), Mesh::size_type(3 * polygons.size()),
