@@ -27,6 +27,7 @@
 #include <cmath>
 #include <functional>
 #include <memory>
+#include <atomic>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -252,8 +253,9 @@ public:
   ///
   /// The slicing of the refinement (Level_set_slicing.h) reads nothing but
   /// the surface, so when running in parallel it is made beside the
-  /// iterations, on another thread, and used once they have converged; run
-  /// sequentially, it is made after them, and only if they converged. The
+  /// iterations, on another thread, and used once they have converged (it
+  /// is cancelled if they end unconverged); run sequentially, it is made
+  /// after them, and only if they converged. The
   /// result is the same either way. The time breakdown's `refinement`
   /// counts the wall time after the iterations: waiting for the slicing,
   /// adopting it and the visible mapping.
@@ -264,7 +266,11 @@ public:
                               [this]() { slice_surface(); });
       iterate_and_certify(report);
       Scoped_stopwatch watch(time_.refinement);
+      // Not converged (stopped by the callback, or the iteration limit):
+      // the slicing will not be used, so it stops at its next step.
+      if(!G_.converged()) slicing_cancelled_ = true;
       slicing.wait();
+      slicing_cancelled_ = false;
     }
     {
       Scoped_stopwatch watch(time_.refinement);
@@ -317,17 +323,25 @@ public:
   /// vertex, then both with bands twice and four times as many edges wide,
   /// until one has the input's topology. Reads only the surface, its
   /// topology and the depth queries, so it may run beside the iterations.
+  /// Cancelled (run() sets slicing_cancelled_), it stops between steps and
+  /// leaves nothing sliced, so that a later call starts again.
   void slice_surface()
   {
     if(sliced_) return;
     const Interior_depth& depth = this->depth();
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
-                              [&depth](const double* p, double* q) { depth.closest_point(p, q); });
+                              [&depth](const double* p, double* q) { depth.closest_point(p, q); },
+                              [this]() { return slicing_cancelled_.load(); });
     slicing_has_input_topology_ = false;
     for(int attempt = 0; attempt < 6 && !slicing_has_input_topology_; ++attempt)
     {
       const double edges_per_band[3] = {1.5, 3., 6.};
       slicing_ = slicing.slice(settings_.node_spacing, edges_per_band[attempt / 2], attempt % 2 == 1);
+      if(slicing_cancelled_)
+      {
+        slicing_ = Refined_skeleton();
+        return;
+      }
       slicing_has_input_topology_ = has_input_topology(slicing_);
     }
     // The visibility tests of the visible mapping, ahead of time, beside
@@ -928,6 +942,7 @@ private:
   bool has_refined_ = false;
   Refined_skeleton slicing_;              // slice_surface()'s result, once sliced_
   bool sliced_ = false;
+  std::atomic<bool> slicing_cancelled_{false};  // see run() and slice_surface()
   bool slicing_has_input_topology_ = false;
   Node_visibility slicing_visibility_;  // of slicing_'s nodes, if it has the input topology
   Node_visibility refined_visibility_;  // the same, after refine() moved nodes inside

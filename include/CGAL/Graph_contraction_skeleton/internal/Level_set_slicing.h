@@ -73,11 +73,13 @@ class Level_set_slicing
 {
 public:
   /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q)`:
-  /// the surface point q closest to p.
+  /// the surface point q closest to p; `cancelled()`, asked between steps:
+  /// whether to give up (slice() then returns an empty skeleton).
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
-                    const std::function<void(const double*, double*)>& closest)
-    : g_(g), topo_(topo), inside_(inside), closest_(closest)
+                    const std::function<void(const double*, double*)>& closest,
+                    const std::function<bool()>& cancelled = std::function<bool()>())
+    : g_(g), topo_(topo), inside_(inside), closest_(closest), cancelled_(cancelled)
   {
     double sum = 0;
     for(const auto& e : g_.edge_ends) sum += length(e[0], e[1]);
@@ -90,6 +92,7 @@ public:
   {
     const std::size_t n = g_.number_of_vertices();
     find_roots();
+    if(cancelled()) return;
     std::vector<double> d(n);
     dijkstra(std::vector<double>(), d);
     // Two edges wide, on a fine mesh, the thin bands resolve the surface's
@@ -137,12 +140,14 @@ public:
   Refined_skeleton slice(double spacing, double edges_per_band, bool from_tip = false)
   {
     if(ring_roots_.empty()) prepare();
+    if(cancelled()) return Refined_skeleton();
     roots_ = from_tip ? point_roots_ : ring_roots_;
     spacing_ = spacing;
     const std::size_t n = g_.number_of_vertices();
     radius_.resize(n);
     for(Index v = 0; v < n; ++v) radius_[v] = std::max(ring_radius_[v], edges_per_band * local_edge_[v] / spacing_);
     dijkstra(radius_, value_);
+    if(cancelled()) return Refined_skeleton();
     smooth(value_, 4);
     std::vector<long> band(n);
     for(Index v = 0; v < n; ++v) band[v] = long(std::floor(value_[v] / spacing_));
@@ -151,13 +156,15 @@ public:
     join_at_saddles();
     adjacency();
     split_tips();
-    for(int round = 0; round < 64 && prune_short_ends(); ++round) {}
+    for(int round = 0; round < 64 && !cancelled() && prune_short_ends(); ++round) {}
+    if(cancelled()) return Refined_skeleton();
     Refined_skeleton out = skeleton();
     // An end whose level curve's centre lies near the surface is a tongue
     // where two fronts met (on a loop), not the centre of a cap; so is an
     // end within a local radius of its neighbour's node. Both join the
     // neighbour.
     for(int round = 0; round < 8 && merge_shallow_ends(out); ++round) out = skeleton();
+    if(cancelled()) return Refined_skeleton();
     place_arm_ends(out);
     centre_on_cross_sections(out, 2);
     for(int round = 0; round < 4 && merge_shallow_rings_into_junctions(out); ++round)
@@ -172,6 +179,8 @@ public:
   }
 
 private:
+  bool cancelled() const { return cancelled_ && cancelled_(); }
+
   double length(Index a, Index b) const
   {
     const double *p = g_.point(a), *q = g_.point(b);
@@ -993,6 +1002,7 @@ private:
   const Input_topology& topo_;
   std::function<bool(const double*)> inside_;
   std::function<void(const double*, double*)> closest_;
+  std::function<bool()> cancelled_;
   double spacing_ = 1, mean_edge_ = 1;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
   std::vector<Index> roots_, point_roots_, ring_roots_;
