@@ -24,10 +24,10 @@
 #include <CGAL/Random.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <atomic>
 #include <mutex>
 #include <sstream>
 #include <string>
@@ -255,10 +255,10 @@ public:
   /// the surface, so when running in parallel it is made beside the
   /// iterations, on another thread, and used once they have converged (it
   /// is cancelled if they end unconverged); run sequentially, it is made
-  /// after them, and only if they converged. The
-  /// result is the same either way. The time breakdown's `refinement`
-  /// counts the wall time after the iterations: waiting for the slicing,
-  /// adopting it and the visible mapping.
+  /// after them, and only if they converged. The result is the same either
+  /// way. The time breakdown's `refinement` counts the wall time after the
+  /// iterations: waiting for the slicing, adopting it and the visible
+  /// mapping.
   void run(Skeletonization_report& report)
   {
     {

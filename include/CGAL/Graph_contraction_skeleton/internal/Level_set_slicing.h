@@ -104,17 +104,17 @@ public:
     // doubles while that number falls by more than half, and while it stays
     // under a quarter of the median radius: wider, the bands would measure
     // the thin parts' radii too large (a coarse mesh keeps two edges).
-    double thin = 2 * mean_edge_;
+    double thin = 2 * mean_edge_, made = thin;  // made: the width of the current pieces
     std::size_t junctions = thin_bands(d, thin);
     const double typical = median_radius(rms_radius());
     for(int doubling = 0; doubling < 4 && junctions > 0 && 2 * thin <= 0.25 * typical; ++doubling)
     {
-      const std::size_t wider = thin_bands(d, 2 * thin);
+      const std::size_t wider = thin_bands(d, made = 2 * thin);
       if(2 * wider >= junctions) break;
       thin *= 2;
       junctions = wider;
     }
-    thin_bands(d, thin);
+    if(made != thin) thin_bands(d, thin);
     const std::vector<double> piece_radius = thickness(rms_radius(), thin);
     ring_radius_.resize(n);
     local_edge_.resize(n);
