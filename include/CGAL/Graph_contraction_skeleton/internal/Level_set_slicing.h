@@ -26,7 +26,8 @@
 //     end on a junction stays when its tip sticks out of the junction's
 //     ball by its own radius (a short arm); a ring next to a junction whose
 //     node lies near the surface (a band across the junction's ball beyond
-//     a thin arm's base) joins the junction;
+//     a thin arm's base) joins the junction, and so do two junctions whose
+//     nodes share one ball or of which one lies near the surface;
 //  5. a ring's node is the centroid of the plane section orthogonal to the
 //     local axis; an end's node the centroid of the level curve a quarter
 //     circle (pi/2 local radii) below its tip, a round cap's centre (a
@@ -165,15 +166,26 @@ public:
     // neighbour.
     for(int round = 0; round < 8 && merge_shallow_ends(out); ++round) out = skeleton();
     if(cancelled()) return Refined_skeleton();
-    place_arm_ends(out);
-    centre_on_cross_sections(out, 2);
+    // The nodes of the pieces as they are: the ends of short arms at their
+    // caps' centres, tubes' nodes on their cross-sections.
+    auto place_nodes = [this](Refined_skeleton& o) {
+      place_arm_ends(o);
+      centre_on_cross_sections(o, 2);
+    };
+    place_nodes(out);
     for(int round = 0; round < 4 && merge_shallow_rings_into_junctions(out); ++round)
     {
       out = skeleton();
-      centre_on_cross_sections(out, 2);
+      place_nodes(out);
     }
-    for(Index c = 0; c < k_; ++c)
-      if(degree(c) >= 3) climb_to_medial_point(c, out);
+    for(int round = 0;; ++round)
+    {
+      for(Index c = 0; c < k_; ++c)
+        if(degree(c) >= 3) climb_to_medial_point(c, out);
+      if(round == 4 || !merge_nested_junctions(out)) break;
+      out = skeleton();
+      place_nodes(out);
+    }
     centre_on_cross_sections(out, 1);
     return out;
   }
@@ -536,10 +548,11 @@ private:
   /// the tip's distance to the centre minus the radius. The junction's ball
   /// is centred at the deepest point climbed to from the junction's node
   /// (or its centroid, or else its neighbours' nodes, where that is outside).
-  /// The end's radius is the largest of its local radii, its node's depth
-  /// and the radius of its cap's inscribed ball. An end whose cap's centre
-  /// lies within that radius of the skeleton's segments from the junction
-  /// to its other neighbours is a tongue along a tube: 0. Negative where it
+  /// The end's radius is the radius of its cap's inscribed ball, or where
+  /// that is not found the largest of its local radii and its node's depth.
+  /// An end whose cap's centre lies within the largest of all three of the
+  /// skeleton's segments from the junction to its other neighbours is a
+  /// tongue along a tube: 0. Negative where it
   /// does not apply (the neighbour is not a junction, no start point is
   /// inside the shape, or the end has fewer than three vertices).
   class End_protrusion
@@ -576,8 +589,9 @@ private:
       // whatever their radius says.
       if(members_[c] < 3 || s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
       const Refined_skeleton& nodes_ = nodes();
-      r_arm = r_max_[c];
-      if(node_inside(c)) r_arm = std::max(r_arm, s_.depth(nodes_.point(c)));
+      double r_wide = r_max_[c];
+      if(node_inside(c)) r_wide = std::max(r_wide, s_.depth(nodes_.point(c)));
+      r_arm = r_wide;
       tip = tip_[c];
       const double* t = s_.g_.point(tip);
       double out = length_between(J, t) - s_.depth(J);
@@ -587,18 +601,21 @@ private:
         if(*p != c && node_inside(*p))
           out = std::min(out, length_between(nodes_.point(*p), t) - s_.depth(nodes_.point(*p)));
       // The end's radius: that of its cap's inscribed ball where the cap's
-      // centre is found (the local radius of a short arm's end piece can
-      // be a fraction of the arm's).
+      // centre is found. Its local radii can be those of the junction
+      // (carried into a short arm from the body it leaves) or a fraction of
+      // the arm's (an oblique patch of its cap); its node can lie in the
+      // junction. They only bound the radius of a tongue, below.
       double X[3];
       const bool has_cap = cap_centre(t, J, r_arm, X);
-      if(has_cap) r_arm = std::max(r_arm, s_.depth(X));
+      if(has_cap) r_wide = std::max(r_wide, s_.depth(X));
+      r_arm = has_cap ? s_.depth(X) : r_wide;
       if(out < r_arm) return out / r_arm;
       // A tongue can also lie along a tube, away from the rings: the
       // centre of its cap is then on the tube's axis, which the skeleton
       // already follows (segments from the junction to its other neighbours).
       if(has_cap)
         for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
-          if(*p != c && distance_to_segment(X, J, nodes_.point(*p)) < r_arm) return 0;
+          if(*p != c && distance_to_segment(X, J, nodes_.point(*p)) < r_wide) return 0;
       return out / r_arm;
     }
 
@@ -665,11 +682,39 @@ private:
     std::vector<double> members_;  // vertices per piece
   };
 
+  /// Grows the cap of tip `m` in piece `c` (the vertices above `floor_value`
+  /// connected to it) into `queue`, marked `id` in `cap_of`; true if it stays
+  /// inside `c`: no vertex above the floor outside it, and with `strict` no
+  /// neighbour of the cap at all. On false the marks are undone.
+  bool flood_cap(Index m, Index c, Index id, double floor_value, bool strict, std::vector<Index>& cap_of,
+                 std::vector<Index>& queue) const
+  {
+    queue.assign(1, m);
+    cap_of[m] = id;
+    bool contained = true;
+    for(std::size_t h = 0; h < queue.size() && contained; ++h)
+      for(const Index* p = g_.neighbours_begin(queue[h]); p != g_.neighbours_end(queue[h]); ++p)
+      {
+        if(cap_of[*p] == id) continue;
+        const bool below = value_[*p] < floor_value;
+        if(below && !(strict && label_[*p] != c)) continue;
+        if(label_[*p] != c || cap_of[*p] != no_index) { contained = false; break; }
+        cap_of[*p] = id;
+        queue.push_back(*p);
+      }
+    if(!contained)
+      for(Index v : queue) cap_of[v] = no_index;
+    return contained;
+  }
+
   /// A short arm can lie wholly inside the band of the junction it leaves,
   /// so its piece has no end of its own. A local maximum of the distance
   /// inside a piece with two or more neighbours whose cap (the vertices
   /// within a quarter circle, `cap` radii, below it, connected to it) stays
   /// inside the piece is such an arm's tip: the cap becomes an end piece.
+  /// A tip less than a quarter circle above the band's lower boundary keeps
+  /// the part of its cap in the band's upper half, if that touches no other
+  /// piece (prune_short_ends() then judges it like any end).
   void split_tips()
   {
     const std::size_t n = g_.number_of_vertices();
@@ -683,23 +728,15 @@ private:
       for(const Index* p = g_.neighbours_begin(m); p != g_.neighbours_end(m) && peak; ++p)
         peak = value_[*p] < value_[m] || (value_[*p] == value_[m] && *p > m);
       if(!peak || g_.neighbours_begin(m) == g_.neighbours_end(m)) continue;
-      const double floor_value = value_[m] - cap;
+      // The cap down to a quarter circle below the tip; where that crosses
+      // the band's lower boundary (a tip near it), the part of the cap in
+      // the band's upper half, which must not touch another piece at all.
       const Index id = Index(k_ + added);
-      queue.assign(1, m);
-      cap_of[m] = id;
-      bool contained = true;
-      for(std::size_t h = 0; h < queue.size() && contained; ++h)
-        for(const Index* p = g_.neighbours_begin(queue[h]); p != g_.neighbours_end(queue[h]); ++p)
-        {
-          if(value_[*p] < floor_value) continue;
-          if(label_[*p] != c || (cap_of[*p] != no_index && cap_of[*p] != id)) { contained = false; break; }
-          if(cap_of[*p] == no_index) { cap_of[*p] = id; queue.push_back(*p); }
-        }
-      if(!contained)
-      {
-        for(Index v : queue) cap_of[v] = no_index;
-        continue;
-      }
+      const double band_floor = double(band_[m]) * spacing_;
+      bool contained = flood_cap(m, c, id, value_[m] - cap, false, cap_of, queue);
+      if(!contained && value_[m] - cap < band_floor)
+        contained = flood_cap(m, c, id, 0.5 * (band_floor + value_[m]), true, cap_of, queue);
+      if(!contained) continue;
       for(Index v : queue) label_[v] = id;
       ++added;
     }
@@ -780,6 +817,57 @@ private:
       if(d >= 0.5 * rc) continue;
       uf.unite(junction, c);
       touched[c] = touched[junction] = touched[other] = 1;
+      ++merged;
+    }
+    if(merged == 0) return false;
+    join(uf);
+    return true;
+  }
+
+  /// Where a short arm leaves a thick junction near a band boundary, the
+  /// junction's ball is split between two junction pieces, whose nodes
+  /// both climb into it; where arms leave a junction side by side, a band
+  /// across their bases is a junction piece whose node lies in the fillet
+  /// between them, near the surface. Two adjacent junctions are one when
+  /// their nodes are closer than the deeper one's depth, or when one's node
+  /// is less than half its radius deep (then it joins its deepest junction
+  /// neighbour), unless they have a neighbour in common (joining them would
+  /// close a cycle).
+  bool merge_nested_junctions(const Refined_skeleton& out)
+  {
+    std::vector<double> r(k_, 0.), count(k_, 0.), d(k_, 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    for(Index c = 0; c < k_; ++c)
+      if(degree(c) >= 3) d[c] = inside_(out.point(c)) ? depth(out.point(c)) : 0.;
+    auto adjacent = [&](Index a, Index b) { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); };
+    auto common_neighbour = [&](Index a, Index b) {
+      for(const Index* q = adj_begin(a); q != adj_end(a); ++q)
+        if(*q != b && adjacent(b, *q)) return true;
+      return false;
+    };
+    Union_find uf(k_);
+    std::vector<char> touched(k_, 0);
+    std::size_t merged = 0;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) < 3 || touched[c]) continue;
+      const bool shallow = d[c] < 0.5 * r[c] / count[c];
+      Index into = no_index;
+      for(const Index* p = adj_begin(c); p != adj_end(c); ++p)
+      {
+        const Index b = *p;
+        if(degree(b) < 3 || touched[b] || common_neighbour(b, c)) continue;
+        const bool nested = length_between(out.point(b), out.point(c)) < std::max(d[b], d[c]);
+        if(!nested && !(shallow && d[b] > d[c])) continue;
+        if(into == no_index || d[b] > d[into]) into = b;
+      }
+      if(into == no_index) continue;
+      uf.unite(into, c);
+      for(Index x : {into, c})
+      {
+        touched[x] = 1;
+        for(const Index* q = adj_begin(x); q != adj_end(x); ++q) touched[*q] = 1;
+      }
       ++merged;
     }
     if(merged == 0) return false;
