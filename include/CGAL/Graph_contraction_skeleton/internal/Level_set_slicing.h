@@ -784,9 +784,12 @@ private:
       Index tip;
       if(protruding.of(c, J, r_arm, tip) < 1.0) continue;
       double* x = &out.xyz[3 * std::size_t(c)];
-      if(inside_(x) && depth(x) >= 0.5 * r_arm) continue;
       double y[3];
       if(!protruding.cap_centre(g_.point(tip), J, r_arm, y)) continue;
+      // A node inside, deep enough and no nearer the tip than the cap's
+      // centre stays (a level curve's centroid below the cap).
+      if(inside_(x) && depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
+        continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
   }
@@ -828,11 +831,14 @@ private:
   /// junction's ball is split between two junction pieces, whose nodes
   /// both climb into it; where arms leave a junction side by side, a band
   /// across their bases is a junction piece whose node lies in the fillet
-  /// between them, near the surface. Two adjacent junctions are one when
-  /// their nodes are closer than the deeper one's depth, or when one's node
-  /// is less than half its radius deep (then it joins its deepest junction
-  /// neighbour), unless they have a neighbour in common (joining them would
-  /// close a cycle).
+  /// between them, near the surface; a band can run from a ring of one arm
+  /// across the junction's surface to the base of another, a junction piece
+  /// whose edge to that other arm leaves the shape. Two adjacent junctions
+  /// are one when their nodes are closer than the deeper one's depth, when
+  /// one's node is less than half its radius deep (it joins its deepest
+  /// junction neighbour), or when one has an edge leaving the shape that
+  /// the other's node sees inside; never when they have a neighbour in
+  /// common (joining them would close a cycle).
   bool merge_nested_junctions(const Refined_skeleton& out)
   {
     std::vector<double> r(k_, 0.), count(k_, 0.), d(k_, 0.);
@@ -845,20 +851,33 @@ private:
         if(*q != b && adjacent(b, *q)) return true;
       return false;
     };
+    // The neighbours of c whose edge from c leaves the shape.
+    auto blocked = [&](Index c, std::vector<Index>& out_of_shape) {
+      out_of_shape.clear();
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+        if(!segment_inside(out.point(c), out.point(*q))) out_of_shape.push_back(*q);
+    };
     Union_find uf(k_);
     std::vector<char> touched(k_, 0);
+    std::vector<Index> out_of_shape;
     std::size_t merged = 0;
     for(Index c = 0; c < k_; ++c)
     {
       if(degree(c) < 3 || touched[c]) continue;
       const bool shallow = d[c] < 0.5 * r[c] / count[c];
+      blocked(c, out_of_shape);
       Index into = no_index;
       for(const Index* p = adj_begin(c); p != adj_end(c); ++p)
       {
         const Index b = *p;
         if(degree(b) < 3 || touched[b] || common_neighbour(b, c)) continue;
-        const bool nested = length_between(out.point(b), out.point(c)) < std::max(d[b], d[c]);
-        if(!nested && !(shallow && d[b] > d[c])) continue;
+        bool join = length_between(out.point(b), out.point(c)) < std::max(d[b], d[c]) || (shallow && d[b] > d[c]);
+        if(!join && !out_of_shape.empty() && std::find(out_of_shape.begin(), out_of_shape.end(), b) == out_of_shape.end())
+        {
+          join = true;
+          for(Index x : out_of_shape) join = join && segment_inside(out.point(b), out.point(x));
+        }
+        if(!join) continue;
         if(into == no_index || d[b] > d[into]) into = b;
       }
       if(into == no_index) continue;
@@ -873,6 +892,26 @@ private:
     if(merged == 0) return false;
     join(uf);
     return true;
+  }
+
+  /// Whether the segment from `a` to `b` stays inside the shape, by steps
+  /// of nine tenths of the depth (each ball holds no surface point); false
+  /// if it comes within a hundredth of a mean edge of the surface.
+  bool segment_inside(const double* a, const double* b) const
+  {
+    if(!inside_(a) || !inside_(b)) return false;
+    const double length = length_between(a, b);
+    double t = 0;
+    for(int steps = 0; steps < 1000; ++steps)
+    {
+      double x[3];
+      for(int j = 0; j < 3; ++j) x[j] = a[j] + (length > 0 ? t / length : 0.) * (b[j] - a[j]);
+      const double dx = depth(x);
+      if(dx < 0.01 * mean_edge_) return false;
+      t += 0.9 * dx;
+      if(t >= length) return true;
+    }
+    return false;
   }
 
   /// 5. Nodes and edges.
