@@ -27,13 +27,17 @@
 //     ball by its own radius (a short arm); a ring next to a junction whose
 //     node lies near the surface (a band across the junction's ball beyond
 //     a thin arm's base) joins the junction, and so do two junctions whose
-//     nodes share one ball or of which one lies near the surface;
+//     nodes share one ball, of which one lies near the surface, or of which
+//     one has an edge leaving the shape that the other sees inside; a
+//     junction holding a whole tube between two others (a ladder's rung)
+//     splits in two;
 //  5. a ring's node is the centroid of the plane section orthogonal to the
 //     local axis; an end's node the centroid of the level curve a quarter
 //     circle (pi/2 local radii) below its tip, a round cap's centre (a
 //     short arm's end, the centre of its cap's inscribed ball); a
 //     junction's node climbs the distance to the surface to the deepest
-//     point it reaches.
+//     point it reaches, or, if some of its edges leave the shape from there,
+//     moves where it sees all its neighbours.
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries
@@ -186,6 +190,14 @@ public:
       out = skeleton();
       place_nodes(out);
     }
+    if(split_bridging_junctions(out))
+    {
+      out = skeleton();
+      place_nodes(out);
+      for(Index c = 0; c < k_; ++c)
+        if(degree(c) >= 3) climb_to_medial_point(c, out);
+    }
+    place_junctions_in_sight(out);
     centre_on_cross_sections(out, 1);
     return out;
   }
@@ -892,6 +904,204 @@ private:
     if(merged == 0) return false;
     join(uf);
     return true;
+  }
+
+  /// A band can hold a whole tube whose two ends are reached at the same
+  /// distance (a ladder's rung, between fronts moving along the rails): one
+  /// piece with the two junctions at the tube's ends, a node in the tube's
+  /// middle and edges across the holes beside it. Such a piece (four or
+  /// more neighbours, an edge leaving the shape) is split in two: its
+  /// neighbours in two groups by where they touch it (two-means of those
+  /// contacts' centroids, at least two in each), each vertex to the group
+  /// whose contacts are nearer along the surface within the piece. Kept if
+  /// both halves are connected and their nodes (centroids, climbed) see
+  /// each other and the neighbours they touch. Returns the number of pieces
+  /// split.
+  std::size_t split_bridging_junctions(const Refined_skeleton& out)
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::vector<std::vector<Index> > members(k_);
+    for(Index v = 0; v < n; ++v) members[label_[v]].push_back(v);
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<char> group(n, 0), reached(n, 0);
+    std::size_t added = 0;
+    const std::size_t k0 = k_;
+    for(Index c = 0; c < k0; ++c)
+    {
+      const std::size_t deg = degree(c);
+      if(deg < 4) continue;
+      bool leaves = false;
+      for(const Index* q = adj_begin(c); q != adj_end(c) && !leaves; ++q)
+        leaves = !segment_inside(out.point(c), out.point(*q));
+      if(!leaves) continue;
+      // Where each neighbour touches c: the centroid of c's vertices next to it.
+      std::vector<double> contact(3 * deg, 0.), weight(deg, 0.);
+      auto slot = [&](Index b) { return Index(std::find(adj_begin(c), adj_end(c), b) - adj_begin(c)); };
+      for(Index v : members[c])
+        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+          if(label_[*p] != c)
+          {
+            const Index i = slot(label_[*p]);
+            if(i >= deg) continue;
+            for(int j = 0; j < 3; ++j) contact[3 * i + j] += g_.point(v)[j];
+            weight[i] += 1;
+          }
+      for(std::size_t i = 0; i < deg; ++i)
+        for(int j = 0; j < 3; ++j) contact[3 * i + j] /= std::max(1., weight[i]);
+      // Two-means, from the farthest pair.
+      std::size_t s0 = 0, s1 = 1;
+      double far = -1;
+      for(std::size_t i = 0; i < deg; ++i)
+        for(std::size_t j = i + 1; j < deg; ++j)
+        {
+          const double d = length_between(&contact[3 * i], &contact[3 * j]);
+          if(d > far) { far = d; s0 = i; s1 = j; }
+        }
+      double m[2][3];
+      for(int j = 0; j < 3; ++j) { m[0][j] = contact[3 * s0 + j]; m[1][j] = contact[3 * s1 + j]; }
+      std::vector<int> side(deg, 0);
+      for(int round = 0; round < 8; ++round)
+      {
+        double sum[2][3] = {{0, 0, 0}, {0, 0, 0}}, cnt[2] = {0, 0};
+        for(std::size_t i = 0; i < deg; ++i)
+        {
+          side[i] = length_between(&contact[3 * i], m[1]) < length_between(&contact[3 * i], m[0]) ? 1 : 0;
+          for(int j = 0; j < 3; ++j) sum[side[i]][j] += contact[3 * i + j];
+          cnt[side[i]] += 1;
+        }
+        if(cnt[0] == 0 || cnt[1] == 0) break;
+        for(int h = 0; h < 2; ++h)
+          for(int j = 0; j < 3; ++j) m[h][j] = sum[h][j] / cnt[h];
+      }
+      const int on_one = int(std::count(side.begin(), side.end(), 1));
+      if(on_one < 2 || int(deg) - on_one < 2) continue;
+      // Nearest group along the surface, within c.
+      typedef std::pair<double, Index> Item;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item> > heap;
+      for(Index v : members[c])
+      {
+        dist[v] = std::numeric_limits<double>::infinity();
+        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+          if(label_[*p] != c)
+          {
+            const Index i = slot(label_[*p]);
+            if(i >= deg) continue;
+            dist[v] = 0;
+            group[v] = char(side[i]);
+          }
+        if(dist[v] == 0) heap.push(Item(0., v));
+      }
+      while(!heap.empty())
+      {
+        const Item top = heap.top();
+        heap.pop();
+        if(top.first > dist[top.second]) continue;
+        for(const Index* p = g_.neighbours_begin(top.second); p != g_.neighbours_end(top.second); ++p)
+        {
+          if(label_[*p] != c) continue;
+          const double d = top.first + length(top.second, *p);
+          if(d < dist[*p]) { dist[*p] = d; group[*p] = group[top.second]; heap.push(Item(d, *p)); }
+        }
+      }
+      // Both halves connected.
+      bool connected = true;
+      for(char h = 0; h < 2 && connected; ++h)
+      {
+        std::size_t size = 0;
+        Index start = no_index;
+        for(Index v : members[c])
+          if(group[v] == h) { ++size; if(start == no_index) start = v; }
+        if(start == no_index) { connected = false; break; }
+        std::vector<Index> queue(1, start);
+        reached[start] = 1;
+        for(std::size_t i = 0; i < queue.size(); ++i)
+          for(const Index* p = g_.neighbours_begin(queue[i]); p != g_.neighbours_end(queue[i]); ++p)
+            if(label_[*p] == c && group[*p] == h && !reached[*p]) { reached[*p] = 1; queue.push_back(*p); }
+        connected = queue.size() == size;
+      }
+      if(!connected) continue;
+      // Kept only if the halves' nodes (their centroids, climbed) see each
+      // other and the neighbours they touch.
+      double half[2][3] = {{0, 0, 0}, {0, 0, 0}}, size[2] = {0, 0};
+      for(Index v : members[c])
+      {
+        for(int j = 0; j < 3; ++j) half[int(group[v])][j] += g_.point(v)[j];
+        size[int(group[v])] += 1;
+      }
+      bool clear = true;
+      for(int h = 0; h < 2 && clear; ++h)
+      {
+        for(int j = 0; j < 3; ++j) half[h][j] /= size[h];
+        clear = climb_to_medial_point(half[h]);
+      }
+      clear = clear && segment_inside(half[0], half[1]);
+      for(std::size_t i = 0; i < deg && clear; ++i) clear = segment_inside(half[side[i]], out.point(adj_begin(c)[i]));
+      if(!clear) continue;
+      const Index id = Index(k_ + added);
+      for(Index v : members[c])
+        if(group[v] == 1) label_[v] = id;
+      ++added;
+    }
+    if(added == 0) return 0;
+    k_ += added;
+    adjacency();
+    return added;
+  }
+
+  /// A junction's climb can stop anywhere along a flat ridge (one of its
+  /// arms' axes), from where some of its edges leave the shape. Such a
+  /// junction's node moves to the point nearest to its neighbours' nodes
+  /// (their geometric median, by Weiszfeld's iteration) or to its piece's
+  /// centroid climbed, the deeper of those that are inside and see all its
+  /// neighbours' nodes; it stays if neither does.
+  void place_junctions_in_sight(Refined_skeleton& out) const
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::vector<double> centroid(3 * k_, 0.), count(k_, 0.);
+    for(Index v = 0; v < n; ++v)
+    {
+      for(int j = 0; j < 3; ++j) centroid[3 * label_[v] + j] += g_.point(v)[j];
+      count[label_[v]] += 1;
+    }
+    std::vector<double> placed(out.xyz);
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) < 3) continue;
+      auto seen = [&](const double* x) {
+        int k = 0;
+        for(const Index* q = adj_begin(c); q != adj_end(c); ++q) k += segment_inside(x, out.point(*q));
+        return k;
+      };
+      if(seen(out.point(c)) == int(degree(c))) continue;
+      double candidate[2][3];
+      // The geometric median of the neighbours' nodes.
+      double* x = candidate[0];
+      for(int j = 0; j < 3; ++j) x[j] = out.point(c)[j];
+      for(int it = 0; it < 32; ++it)
+      {
+        double sum[3] = {0, 0, 0}, w = 0;
+        for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+        {
+          const double d = std::max(length_between(x, out.point(*q)), 1e-3 * mean_edge_);
+          for(int j = 0; j < 3; ++j) sum[j] += out.point(*q)[j] / d;
+          w += 1 / d;
+        }
+        for(int j = 0; j < 3; ++j) x[j] = sum[j] / w;
+      }
+      for(int j = 0; j < 3; ++j) candidate[1][j] = centroid[3 * c + j] / std::max(1., count[c]);
+      climb_to_medial_point(candidate[1]);
+      double best_depth = -1;
+      const double* best = nullptr;
+      for(const double* y : {candidate[0], candidate[1]})
+      {
+        if(!inside_(y) || seen(y) < int(degree(c))) continue;
+        const double d = depth(y);
+        if(d > best_depth) { best = y; best_depth = d; }
+      }
+      if(best != nullptr)
+        for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = best[j];
+    }
+    out.xyz.swap(placed);
   }
 
   /// Whether the segment from `a` to `b` stays inside the shape, by steps
