@@ -540,12 +540,22 @@ private:
       for(int j = 0; j < 3; ++j) { base[j] = s1[3 * c + j] / w[c]; c2 += base[j] * base[j]; }
       const double base_radius = std::sqrt(std::max(0., s2[c] / w[c] - c2));
       const bool shallow = vmax[c] - vmin[c] < 3 && depth(base) < 0.3 * base_radius;
-      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0)) continue;
+      // Long in local radii, an end next to a junction can still be the
+      // outside of a bend, which joins it.
+      bool bend = false;
+      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0))
+      {
+        if(degree(b) < 3) continue;
+        double J[3], r_arm;
+        Index tip;
+        protruding.of(c, J, r_arm, tip, &bend);
+        if(!bend) continue;
+      }
       if(uf.find(b) != b || uf.find(c) != c) continue;  // one merge per piece and round
       // An end on a junction is an arm when its tip sticks out of the
       // junction's ball by at least its own radius, whatever the tests above
       // say: a short arm's end piece can be a thin oblique patch of its cap.
-      if(protruding.of(c) >= 1.0) continue;
+      if(!bend && protruding.of(c) >= 1.0) continue;
       uf.unite(b, c);
       ++merged;
     }
@@ -594,8 +604,11 @@ private:
       return of(c, J, r_arm, tip);
     }
     /// Also gives the junction's centre, the end's radius and its tip.
-    double of(Index c, double J[3], double& r_arm, Index& tip) const
+    /// With `bend`, also whether the end is the outside of a bend rather
+    /// than an arm (see below).
+    double of(Index c, double J[3], double& r_arm, Index& tip, bool* bend = nullptr) const
     {
+      if(bend) *bend = false;
       const Index b = *s_.adj_begin(c);
       // One or two vertices (a spike, the corner of a sliver) are no cap,
       // whatever their radius says.
@@ -628,6 +641,18 @@ private:
       if(has_cap)
         for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
           if(*p != c && distance_to_segment(X, J, nodes_.point(*p)) < r_wide) return 0;
+      // The outside of a bend (a rail's corner) can stick out of the balls
+      // of the junction next to it by a radius too, but its cap's centre is
+      // the bend's, on their boundary; an arm's cap's centre lies beyond
+      // them by about its radius (a stub two radii long: by one).
+      if(has_cap && bend)
+      {
+        double beyond = length_between(X, J) - s_.depth(J);
+        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
+          if(*p != c && node_inside(*p))
+            beyond = std::min(beyond, length_between(nodes_.point(*p), X) - s_.depth(nodes_.point(*p)));
+        *bend = beyond < 0.5 * r_arm;
+      }
       return out / r_arm;
     }
 
