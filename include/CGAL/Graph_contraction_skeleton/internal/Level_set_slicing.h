@@ -580,8 +580,10 @@ private:
   class End_protrusion
   {
   public:
-    explicit End_protrusion(const Level_set_slicing& s)
-      : s_(s), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
+    /// `nodes`: the current pieces' nodes as skeleton() makes them, if at
+    /// hand (else made on first use); they must outlive this object.
+    explicit End_protrusion(const Level_set_slicing& s, const Refined_skeleton* nodes = nullptr)
+      : s_(s), given_nodes_(nodes), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
         centre_state_(s.k_, 0), node_inside_(s.k_, 0), members_(s.k_, 0.)
     {
       for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
@@ -673,6 +675,7 @@ private:
     /// The nodes of the current pieces, made on first use.
     const Refined_skeleton& nodes() const
     {
+      if(given_nodes_) return *given_nodes_;
       if(!has_nodes_) { nodes_ = s_.skeleton(); has_nodes_ = true; }
       return nodes_;
     }
@@ -710,6 +713,7 @@ private:
     }
 
     const Level_set_slicing& s_;
+    const Refined_skeleton* given_nodes_;
     mutable Refined_skeleton nodes_;
     mutable bool has_nodes_ = false;
     std::vector<Index> tip_;
@@ -744,6 +748,25 @@ private:
     return contained;
   }
 
+  /// Whether the vertices of piece `c` not marked `id` in `marks` are
+  /// connected (through such vertices).
+  bool connected_without(Index c, Index id, const std::vector<Index>& marks) const
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::size_t rest = 0;
+    Index start = no_index;
+    for(Index v = 0; v < n; ++v)
+      if(label_[v] == c && marks[v] != id) { ++rest; if(start == no_index) start = v; }
+    if(start == no_index) return false;
+    std::vector<char> seen(n, 0);
+    std::vector<Index> queue(1, start);
+    seen[start] = 1;
+    for(std::size_t i = 0; i < queue.size(); ++i)
+      for(const Index* p = g_.neighbours_begin(queue[i]); p != g_.neighbours_end(queue[i]); ++p)
+        if(!seen[*p] && label_[*p] == c && marks[*p] != id) { seen[*p] = 1; queue.push_back(*p); }
+    return queue.size() == rest;
+  }
+
   /// A short arm can lie wholly inside the band of the junction it leaves,
   /// so its piece has no end of its own. A local maximum of the distance
   /// inside a piece with two or more neighbours whose cap (the vertices
@@ -773,6 +796,13 @@ private:
       bool contained = flood_cap(m, c, id, value_[m] - cap, false, cap_of, queue);
       if(!contained && value_[m] - cap < band_floor)
         contained = flood_cap(m, c, id, 0.5 * (band_floor + value_[m]), true, cap_of, queue);
+      // What is left of the piece must stay in one piece: a cap across a
+      // narrow band would cut it in two (and a cycle through it).
+      if(contained && !connected_without(c, id, cap_of))
+      {
+        for(Index v : queue) cap_of[v] = no_index;
+        contained = false;
+      }
       if(!contained) continue;
       for(Index v : queue) label_[v] = id;
       ++added;
@@ -786,7 +816,7 @@ private:
   {
     std::vector<double> r(k_, 0.), count(k_, 0.);
     for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
-    const End_protrusion protruding(*this);
+    const End_protrusion protruding(*this, &out);  // out: skeleton() of the current pieces
     Union_find uf(k_);
     std::size_t merged = 0;
     for(Index c = 0; c < k_; ++c)
@@ -812,7 +842,8 @@ private:
   /// the centre of the cap (End_protrusion::cap_centre()).
   void place_arm_ends(Refined_skeleton& out) const
   {
-    const End_protrusion protruding(*this);
+    const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
+    const End_protrusion protruding(*this, &made);
     for(Index c = 0; c < k_; ++c)
     {
       if(degree(c) != 1) continue;
