@@ -572,9 +572,9 @@ private:
   /// (or its centroid, or else its neighbours' nodes, where that is outside).
   /// The end's radius is the radius of its cap's inscribed ball, or where
   /// that is not found the largest of its local radii and its node's depth.
-  /// An end whose cap's centre lies within the largest of all three of the
-  /// skeleton's segments from the junction to its other neighbours is a
-  /// tongue along a tube: 0. Negative where it
+  /// An end whose cap's centre lies within the largest of those three radii
+  /// of the skeleton's segments from the junction to its other neighbours
+  /// is a tongue along a tube: 0. Negative where it
   /// does not apply (the neighbour is not a junction, no start point is
   /// inside the shape, or the end has fewer than three vertices).
   class End_protrusion
