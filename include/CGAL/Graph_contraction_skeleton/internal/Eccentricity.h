@@ -161,6 +161,13 @@ public:
     return votes >= 2;
   }
 
+  /// Whether the segment from `a` to `b` meets the surface.
+  bool crosses_surface(const double a[3], const double b[3]) const
+  {
+    if(empty()) return true;
+    return tree_->do_intersect(K::Segment_3(Point(a[0], a[1], a[2]), Point(b[0], b[1], b[2])));
+  }
+
   /// Whether surface vertex `v`, at `pv`, is visible from `x`: the open
   /// segment (x, pv) meets no triangle except those incident to `v` and
   /// those that only touch it at `pv` (the definition of

@@ -78,13 +78,15 @@ class Level_set_slicing
 {
 public:
   /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q)`:
-  /// the surface point q closest to p; `cancelled()`, asked between steps:
+  /// the surface point q closest to p; `crosses(a, b)`: whether the segment
+  /// from a to b meets the surface; `cancelled()`, asked between steps:
   /// whether to give up (slice() then returns an empty skeleton).
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
                     const std::function<void(const double*, double*)>& closest,
+                    const std::function<bool(const double*, const double*)>& crosses,
                     const std::function<bool()>& cancelled = std::function<bool()>())
-    : g_(g), topo_(topo), inside_(inside), closest_(closest), cancelled_(cancelled)
+    : g_(g), topo_(topo), inside_(inside), closest_(closest), crosses_(crosses), cancelled_(cancelled)
   {
     double sum = 0;
     for(const auto& e : g_.edge_ends) sum += length(e[0], e[1]);
@@ -1160,24 +1162,10 @@ private:
     out.xyz.swap(placed);
   }
 
-  /// Whether the segment from `a` to `b` stays inside the shape, by steps
-  /// of nine tenths of the depth (each ball holds no surface point); false
-  /// if it comes within a hundredth of a mean edge of the surface.
+  /// Whether the segment from `a` to `b` stays inside the shape.
   bool segment_inside(const double* a, const double* b) const
   {
-    if(!inside_(a) || !inside_(b)) return false;
-    const double length = length_between(a, b);
-    double t = 0;
-    for(int steps = 0; steps < 1000; ++steps)
-    {
-      double x[3];
-      for(int j = 0; j < 3; ++j) x[j] = a[j] + (length > 0 ? t / length : 0.) * (b[j] - a[j]);
-      const double dx = depth(x);
-      if(dx < 0.01 * mean_edge_) return false;
-      t += 0.9 * dx;
-      if(t >= length) return true;
-    }
-    return false;
+    return inside_(a) && inside_(b) && !crosses_(a, b);
   }
 
   /// 5. Nodes and edges.
@@ -1395,6 +1383,7 @@ private:
   const Input_topology& topo_;
   std::function<bool(const double*)> inside_;
   std::function<void(const double*, double*)> closest_;
+  std::function<bool(const double*, const double*)> crosses_;
   std::function<bool()> cancelled_;
   double spacing_ = 1, mean_edge_ = 1;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
