@@ -498,6 +498,16 @@ private:
   std::size_t degree(Index c) const { return adj_begin_[c + 1] - adj_begin_[c]; }
   const Index* adj_begin(Index c) const { return adj_.data() + adj_begin_[c]; }
   const Index* adj_end(Index c) const { return adj_.data() + adj_begin_[c + 1]; }
+  bool adjacent(Index a, Index b) const { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); }
+
+  /// The mean local radius of every piece's vertices.
+  std::vector<double> mean_radius() const
+  {
+    std::vector<double> r(k_, 0.), count(k_, 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    for(std::size_t c = 0; c < k_; ++c) r[c] /= std::max(1., count[c]);
+    return r;
+  }
 
   /// 4. An end whose tip is less than one local radius beyond the piece it
   /// hangs from is a bump: it joins that piece.
@@ -816,8 +826,7 @@ private:
 
   bool merge_shallow_ends(const Refined_skeleton& out)
   {
-    std::vector<double> r(k_, 0.), count(k_, 0.);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    const std::vector<double> r = mean_radius();
     const End_protrusion protruding(*this, &out);  // out: skeleton() of the current pieces
     Union_find uf(k_);
     std::size_t merged = 0;
@@ -828,7 +837,7 @@ private:
       if(degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
       // Also a leftover of that meeting: an end within a local radius of
       // the node it hangs from (a real end reaches a cap's centre beyond).
-      const double rc = r[c] / count[c];
+      const double rc = r[c];
       if(depth(out.point(c)) >= 0.5 * rc && length_between(out.point(c), out.point(b)) >= rc) continue;
       if(protruding.of(c) >= 1.0) continue;  // an arm, whatever its node: place_arm_ends()
       uf.unite(b, c);
@@ -871,9 +880,7 @@ private:
   /// neighbour adjacent to the junction too: a cycle would be lost).
   bool merge_shallow_rings_into_junctions(const Refined_skeleton& out)
   {
-    std::vector<double> r(k_, 0.), count(k_, 0.);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
-    auto adjacent = [&](Index a, Index b) { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); };
+    const std::vector<double> r = mean_radius();
     Union_find uf(k_);
     std::vector<char> touched(k_, 0);
     std::size_t merged = 0;
@@ -885,7 +892,7 @@ private:
       if(degree(n0) >= 3 && !touched[n0]) { junction = n0; other = n1; }
       else if(degree(n1) >= 3 && !touched[n1]) { junction = n1; other = n0; }
       if(junction == no_index || adjacent(other, junction)) continue;
-      const double rc = r[c] / count[c];
+      const double rc = r[c];
       const double d = depth(out.point(c));
       if(d >= 0.5 * rc) continue;
       uf.unite(junction, c);
@@ -911,11 +918,10 @@ private:
   /// common (joining them would close a cycle).
   bool merge_nested_junctions(const Refined_skeleton& out)
   {
-    std::vector<double> r(k_, 0.), count(k_, 0.), d(k_, 0.);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
+    const std::vector<double> r = mean_radius();
+    std::vector<double> d(k_, 0.);
     for(Index c = 0; c < k_; ++c)
       if(degree(c) >= 3) d[c] = inside_(out.point(c)) ? depth(out.point(c)) : 0.;
-    auto adjacent = [&](Index a, Index b) { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); };
     auto common_neighbour = [&](Index a, Index b) {
       for(const Index* q = adj_begin(a); q != adj_end(a); ++q)
         if(*q != b && adjacent(b, *q)) return true;
@@ -934,7 +940,7 @@ private:
     for(Index c = 0; c < k_; ++c)
     {
       if(degree(c) < 3 || touched[c]) continue;
-      const bool shallow = d[c] < 0.5 * r[c] / count[c];
+      const bool shallow = d[c] < 0.5 * r[c];
       blocked(c, out_of_shape);
       Index into = no_index;
       for(const Index* p = adj_begin(c); p != adj_end(c); ++p)
@@ -1258,9 +1264,7 @@ private:
       for(Index t = 0; t < g_.triangles.size(); ++t)
         for_each_piece(g_.triangles[t], [&](Index c) { faces[fill[c]++] = t; });
     }
-    std::vector<double> piece_radius(k_, 0.), count(k_, 0.);
-    for(Index v = 0; v < n; ++v) { piece_radius[label_[v]] += radius_[v]; count[label_[v]] += 1; }
-    for(std::size_t c = 0; c < k_; ++c) piece_radius[c] /= std::max(1., count[c]);
+    const std::vector<double> piece_radius = mean_radius();
     std::vector<Index> stamp(g_.triangles.size(), no_index);
     for(int round = 0; round < rounds; ++round)
     {
