@@ -180,18 +180,24 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
 }
 
 // Every arm of a star of tubes is a branch of its own, the short ones too:
-// the 4-arm tetrahedral star's 2.5-radius arm and uneven_junction_3's stub,
-// two of its radii long, whose end pieces the band boundaries cut obliquely.
-// uneven_junction_4 and 5 still lose one arm each, so they are not asserted
-// here; recall and precision (0.96-1 on these six, target 0.99) are in
-// doc/quality.md.
+// the 4-arm tetrahedral star's 2.5-radius arm and the uneven junctions'
+// stub, two of its radii long, which leaves the thick body's end ball (its
+// local radius is the body's; its tip can lie just above a band boundary).
+// And no branch invented: recall and precision at least 0.99 (the issue's
+// target; all eight are 1.000 in doc/quality.md). Node errors are not
+// asserted here: tube_junction_3's 95th percentile is 0.204.
 BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
 {
   for(const char* name : {"tube_junction_3", "tube_junction_4", "tube_junction_5", "tube_junction_6",
-                          "uneven_junction_3", "uneven_junction_6"})
+                          "uneven_junction_3", "uneven_junction_4", "uneven_junction_5", "uneven_junction_6"})
   {
     const gcs::Ground_truth_evaluation e = skeletonize_against_truth(name);
-    BOOST_TEST_CONTEXT(name) { BOOST_TEST(e.skeleton_leaves == e.truth_leaves); }
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+    }
   }
 }
 
