@@ -330,7 +330,7 @@ public:
     if(sliced_) return;
     const Interior_depth& depth = this->depth();
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
-                              [&depth](const double* p, double* q) { depth.closest_point(p, q); },
+                              [&depth](const double* p, double* q, Index& hint) { depth.closest_point(p, q, hint); },
                               [&depth](const double* a, const double* b) { return depth.crosses_surface(a, b); },
                               [this]() { return slicing_cancelled_.load(); });
     slicing_has_input_topology_ = false;

@@ -28,6 +28,7 @@
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_ECCENTRICITY_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_ECCENTRICITY_H
 
+#include <CGAL/Graph_contraction_skeleton/internal/Closest_triangle_search.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
@@ -107,19 +108,11 @@ public:
   /// the caller instead.
   double depth(const double c[3], double gradient[3], Index& hint, double flat, const double normal[3]) const
   {
-    const Point q(c[0], c[1], c[2]);
-    std::pair<Point, Iterator> hit;
-    if(hint != no_index)
-    {
-      const Triangle& h = triangles_[hint];
-      hit = tree_->closest_point_and_primitive(q, std::make_pair(h.vertex(0), triangles_.begin() + hint));
-    }
-    else
-      hit = tree_->closest_point_and_primitive(q);
-    const std::size_t t = std::size_t(hit.second - triangles_.begin());
+    double p[3];
+    const std::size_t t = closest(c, p, hint);
     hint = Index(t);
-    const double* n = pseudo_normal(t, hit.first);
-    double d[3] = {c[0] - hit.first.x(), c[1] - hit.first.y(), c[2] - hit.first.z()};
+    const double* n = pseudo_normal(t, Point(p[0], p[1], p[2]));
+    double d[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double side = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
     if(len <= flat)
@@ -133,11 +126,12 @@ public:
   }
 
   /// The point of the surface closest to `c`, into `out`.
-  void closest_point(const double c[3], double out[3]) const
-  {
-    const Point q = tree_->closest_point(Point(c[0], c[1], c[2]));
-    out[0] = q.x(); out[1] = q.y(); out[2] = q.z();
-  }
+  void closest_point(const double c[3], double out[3]) const { closest(c, out, no_index); }
+
+  /// The same, started from triangle `hint` (the one found for a nearby
+  /// query, or no_index), which is updated: a search that starts close to
+  /// the answer skips the kd-tree and visits fewer boxes.
+  void closest_point(const double c[3], double out[3], Index& hint) const { hint = Index(closest(c, out, hint)); }
 
   /// Whether `c` is strictly inside the closed surface: away from it and
   /// inside by the parity of ray crossings, voted over three rays (a ray
@@ -210,6 +204,22 @@ public:
   }
 
 private:
+  // The closest surface point to c (into p) and its triangle, searched
+  // from triangle `hint` or, without one, from the tree's kd-tree hint
+  // (Closest_triangle_search.h).
+  std::size_t closest(const double c[3], double p[3], Index hint) const
+  {
+    const Point q(c[0], c[1], c[2]);
+    Closest_triangle_search<Tree, Triangle> search(q, triangles_, normals_);
+    if(hint != no_index && std::size_t(hint) < triangles_.size())
+      search.start_from(hint);
+    else
+      search.start_from(std::size_t(tree_->best_hint(q).second - triangles_.begin()));
+    tree_->traversal_with_priority(q, search);
+    for(int k = 0; k < 3; ++k) p[k] = search.point()[k];
+    return search.triangle();
+  }
+
   static void cross(const double* p, const double* q, const double* r, double n[3])
   {
     double u[3], w[3];

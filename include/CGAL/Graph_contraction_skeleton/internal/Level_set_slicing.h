@@ -77,13 +77,14 @@ struct Refined_skeleton
 class Level_set_slicing
 {
 public:
-  /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q)`:
-  /// the surface point q closest to p; `crosses(a, b)`: whether the segment
+  /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q, h)`:
+  /// the surface point q closest to p, searched from triangle h (a nearby
+  /// query's, or no_index) and setting h to q's; `crosses(a, b)`: whether the segment
   /// from a to b meets the surface; `cancelled()`, asked between steps:
   /// whether to give up (slice() then returns an empty skeleton).
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
-                    const std::function<void(const double*, double*)>& closest,
+                    const std::function<void(const double*, double*, Index&)>& closest,
                     const std::function<bool(const double*, const double*)>& crosses,
                     const std::function<bool()>& cancelled = std::function<bool()>())
     : g_(g), topo_(topo), inside_(inside), closest_(closest), crosses_(crosses), cancelled_(cancelled)
@@ -1328,7 +1329,8 @@ private:
   double depth(const double* p) const
   {
     double q[3];
-    closest_(p, q);
+    Index hint = no_index;
+    closest_(p, q, hint);
     return length_between(p, q);
   }
 
@@ -1347,7 +1349,8 @@ private:
   {
     if(!inside_(x)) return false;
     double q[3];
-    closest_(x, q);
+    Index hint = no_index;  // each step starts its search from the last closest triangle
+    closest_(x, q, hint);
     double d = length_between(x, q);
     double step = 0.25 * d;
     for(int it = 0; it < 60 && step > tolerance * d; ++it)
@@ -1355,7 +1358,8 @@ private:
       double y[3];
       for(int j = 0; j < 3; ++j) y[j] = x[j] + step * (x[j] - q[j]) / d;
       double qy[3];
-      closest_(y, qy);
+      Index hint_y = hint;
+      closest_(y, qy, hint_y);
       const double dy = length_between(y, qy);
       // Steps are shorter than the depth, so y is inside like x: the ball
       // of radius d around x holds no surface point.
@@ -1363,6 +1367,7 @@ private:
       {
         for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
         d = dy;
+        hint = hint_y;
       }
       else step *= 0.5;
     }
@@ -1386,7 +1391,7 @@ private:
   const Surface_graph& g_;
   const Input_topology& topo_;
   std::function<bool(const double*)> inside_;
-  std::function<void(const double*, double*)> closest_;
+  std::function<void(const double*, double*, Index&)> closest_;
   std::function<bool(const double*, const double*)> crosses_;
   std::function<bool()> cancelled_;
   double spacing_ = 1, mean_edge_ = 1;
