@@ -47,6 +47,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Point_memo.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
 
@@ -696,7 +697,7 @@ private:
     /// Whether piece `c`'s node is inside the shape, cached.
     bool node_inside(Index c) const
     {
-      if(node_inside_[c] == 0) node_inside_[c] = s_.inside_(nodes().point(c)) ? 1 : 2;
+      if(node_inside_[c] == 0) node_inside_[c] = s_.inside(nodes().point(c)) ? 1 : 2;
       return node_inside_[c] == 1;
     }
 
@@ -868,7 +869,7 @@ private:
       if(!protruding.cap_centre(g_.point(tip), J, r_arm, y)) continue;
       // A node inside, deep enough and no nearer the tip than the cap's
       // centre stays (a level curve's centroid below the cap).
-      if(inside_(x) && depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
+      if(inside(x) && depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
         continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
@@ -922,7 +923,7 @@ private:
     const std::vector<double> r = mean_radius();
     std::vector<double> d(k_, 0.);
     for(Index c = 0; c < k_; ++c)
-      if(degree(c) >= 3) d[c] = inside_(out.point(c)) ? depth(out.point(c)) : 0.;
+      if(degree(c) >= 3) d[c] = inside(out.point(c)) ? depth(out.point(c)) : 0.;
     auto common_neighbour = [&](Index a, Index b) {
       for(const Index* q = adj_begin(a); q != adj_end(a); ++q)
         if(*q != b && adjacent(b, *q)) return true;
@@ -1159,7 +1160,7 @@ private:
       const double* best = nullptr;
       for(const double* y : {candidate[0], candidate[1]})
       {
-        if(!inside_(y) || seen(y) < int(degree(c))) continue;
+        if(!inside(y) || seen(y) < int(degree(c))) continue;
         const double d = depth(y);
         if(d > best_depth) { best = y; best_depth = d; }
       }
@@ -1172,7 +1173,7 @@ private:
   /// Whether the segment from `a` to `b` stays inside the shape.
   bool segment_inside(const double* a, const double* b) const
   {
-    return inside_(a) && inside_(b) && !crosses_(a, b);
+    return inside(a) && inside(b) && !crosses_(a, b);
   }
 
   /// 5. Nodes and edges.
@@ -1318,7 +1319,7 @@ private:
         for(const Index* p = adj_begin(c); p != adj_end(c); ++p) section(*p);
         if(!(total > 0)) continue;
         const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
-        if(inside_(y))
+        if(inside(y))
           for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = y[d];
       }
       out.xyz.swap(moved);
@@ -1326,12 +1327,21 @@ private:
     }
   }
 
+  /// Whether p is strictly inside the shape (remembered: Point_memo.h).
+  bool inside(const double* p) const
+  {
+    return inside_memo_.get(p, 0., [&]() { return char(inside_(p) ? 1 : 0); }) == 1;
+  }
+
+  /// The distance from p to the surface (remembered).
   double depth(const double* p) const
   {
-    double q[3];
-    Index hint = no_index;
-    closest_(p, q, hint);
-    return length_between(p, q);
+    return depth_memo_.get(p, 0., [&]() {
+      double q[3];
+      Index hint = no_index;
+      closest_(p, q, hint);
+      return length_between(p, q);
+    });
   }
 
   /// Where tubes meet, the centre of the largest ball inside the shape is
@@ -1345,9 +1355,31 @@ private:
   }
   /// `tolerance`: the climb stops when its step falls below that fraction
   /// of the depth. False (and x unchanged) if x is not inside the shape.
+  /// Remembered per start and tolerance: after a join, the pieces it did
+  /// not touch climb from where they did before.
   bool climb_to_medial_point(double* x, double tolerance = 1e-3) const
   {
-    if(!inside_(x)) return false;
+    const Climb& c = climb_memo_.get(x, tolerance, [&]() {
+      Climb r;
+      for(int j = 0; j < 3; ++j) r.x[j] = x[j];
+      r.reached = climb(r.x, tolerance);
+      return r;
+    });
+    if(c.reached)
+      for(int j = 0; j < 3; ++j) x[j] = c.x[j];
+    return c.reached;
+  }
+
+  struct Climb
+  {
+    double x[3];   // where the climb ended
+    bool reached;  // false: it started outside the shape
+  };
+
+  /// The climb itself (climb_to_medial_point() without the memo).
+  bool climb(double* x, double tolerance) const
+  {
+    if(!inside(x)) return false;
     double q[3];
     Index hint = no_index;  // each step starts its search from the last closest triangle
     closest_(x, q, hint);
@@ -1403,6 +1435,9 @@ private:
   std::vector<Index> label_;
   std::size_t k_ = 0;
   std::vector<Index> adj_begin_, adj_;
+  mutable Point_memo<char> inside_memo_;
+  mutable Point_memo<double> depth_memo_;
+  mutable Point_memo<Climb> climb_memo_;
 };
 
 } // namespace internal
