@@ -140,17 +140,20 @@ public:
   {
     if(empty()) return false;
     const Point q(c[0], c[1], c[2]);
-    const double d2 = tree_->squared_distance(q);
     const CGAL::Bbox_3 box = tree_->bbox();
     const double diag2 = CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
                          CGAL::square(box.zmax() - box.zmin());
-    if(!(d2 > 1e-24 * diag2)) return false;
+    // On the surface: a triangle within 1e-12 of the diagonal. A tiny
+    // sphere only meets the few boxes around c; a distance query would
+    // search the whole ball out to the closest point.
+    if(!(diag2 > 0) || tree_->do_intersect(K::Sphere_3(q, 1e-24 * diag2))) return false;
     static const double dirs[3][3] = {{0.5773, 0.5774, 0.5771}, {-0.8017, 0.2673, 0.5346}, {0.1231, -0.9847, 0.1231}};
     int votes = 0;
-    for(const auto& d : dirs)
+    for(int i = 0; i < 3; ++i)
     {
-      const K::Ray_3 ray(q, K::Vector_3(d[0], d[1], d[2]));
+      const K::Ray_3 ray(q, K::Vector_3(dirs[i][0], dirs[i][1], dirs[i][2]));
       votes += int(tree_->number_of_intersected_primitives(ray) % 2);
+      if(i == 1 && votes != 1) break;  // two rays that agree decide the vote
     }
     return votes >= 2;
   }
