@@ -168,11 +168,20 @@ public:
   /// Whether surface vertex `v`, at `pv`, is visible from `x`: the open
   /// segment (x, pv) meets no triangle except those incident to `v` and
   /// those that only touch it at `pv` (the definition of
-  /// `evaluate_skeleton()`'s reliability). `x` is assumed inside.
-  bool sees(const double x[3], Index v, const double pv[3]) const
+  /// `evaluate_skeleton()`'s reliability). `x` is assumed inside. `clear`:
+  /// the radius of a ball around `x` known to hold no surface point (see
+  /// clear_radius()), or 0; the part of the segment inside it is not
+  /// searched, which spares the tree's boxes that reach into the shape.
+  bool sees(const double x[3], Index v, const double pv[3], double clear = 0) const
   {
     if(empty()) return false;
     const Point a(x[0], x[1], x[2]), b(pv[0], pv[1], pv[2]);
+    Point start = a;
+    if(clear > 0)
+    {
+      const double len = std::sqrt(CGAL::squared_distance(a, b));
+      if(len > clear) start = a + (clear / len) * (b - a);
+    }
     bool blocked = false;  // the hits are inspected as they come: no list per query
     auto inspect = [&](Iterator it) {
       if(blocked) return;
@@ -182,8 +191,19 @@ public:
         return;
       blocked = true;
     };
-    tree_->all_intersected_primitives(K::Segment_3(a, b), boost::make_function_output_iterator(inspect));
+    tree_->all_intersected_primitives(K::Segment_3(start, b), boost::make_function_output_iterator(inspect));
     return !blocked;
+  }
+
+  /// A radius around `x` within which there is no surface point, for
+  /// sees(): a little less than the distance to the surface, so that
+  /// rounding cannot put a triangle inside it; 0 outside the shape's tree.
+  double clear_radius(const double x[3]) const
+  {
+    if(empty()) return 0;
+    double p[3];
+    closest(x, p, no_index);
+    return 0.999 * std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]));
   }
 
   /// First surface point hit by the ray from `p` along `dir`, if any, at a

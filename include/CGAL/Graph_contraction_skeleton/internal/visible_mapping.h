@@ -34,8 +34,9 @@ namespace internal {
 /// of its neighbours (those the reassignment tries first).
 struct Node_visibility
 {
-  std::vector<char> inside;  ///< per node
-  std::vector<char> blind;   ///< per vertex
+  std::vector<char> inside;   ///< per node
+  std::vector<double> clear;  ///< per node inside: Interior_depth::clear_radius()
+  std::vector<char> blind;    ///< per vertex
 
   /// Blind vertex v's entries are [first[v], first[v + 1]) of `node` and
   /// `seen`: a neighbouring cluster's node and whether v sees it.
@@ -76,11 +77,19 @@ void for_each_neighbouring_node(const Surface_graph& g, const std::vector<Index>
 /// Whether vertex v (of a closed component) does not see its node.
 inline bool is_blind(const Surface_graph& g, const std::vector<char>& closed_vertex,
                      const std::vector<double>& points, const Interior_depth& depth,
-                     const std::vector<char>& inside, const std::vector<Index>& label, Index v)
+                     const Node_visibility& vis, const std::vector<Index>& label, Index v)
 {
   const Index a = label[v];
-  return closed_vertex[v] && a < inside.size() &&
-         !(inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v)));
+  return closed_vertex[v] && a < vis.inside.size() &&
+         !(vis.inside[a] && depth.sees(&points[3 * std::size_t(a)], v, g.point(v), vis.clear[a]));
+}
+
+/// Insideness and clear radius of node `a`.
+inline void test_node(const Interior_depth& depth, const std::vector<double>& points, Index a, Node_visibility& vis)
+{
+  const double* x = &points[3 * std::size_t(a)];
+  vis.inside[a] = depth.is_strictly_inside(x);
+  vis.clear[a] = vis.inside[a] ? depth.clear_radius(x) : 0.;
 }
 
 inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
@@ -90,11 +99,12 @@ inline Node_visibility node_visibility(const Surface_graph& g, const std::vector
   const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
   Node_visibility out;
   out.inside.assign(nn, 0);
+  out.clear.assign(nn, 0.);
   out.blind.assign(n, 0);
   if(nn == 0 || depth.empty()) return out;
-  parallel_for(nn, parallel, 64, [&](std::size_t a) { out.inside[a] = depth.is_strictly_inside(&points[3 * a]); });
+  parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), out); });
   parallel_for(n, parallel, 256, [&](std::size_t v) {
-    out.blind[v] = is_blind(g, closed_vertex, points, depth, out.inside, label, Index(v));
+    out.blind[v] = is_blind(g, closed_vertex, points, depth, out, label, Index(v));
   });
   // The neighbouring clusters' nodes of every blind vertex, and whether it
   // sees them.
@@ -113,7 +123,7 @@ inline Node_visibility node_visibility(const Surface_graph& g, const std::vector
     std::size_t i = out.first[v];
     for_each_candidate(Index(v), [&](Index a) {
       out.node[i] = a;
-      out.seen[i] = depth.sees(&points[3 * std::size_t(a)], Index(v), g.point(Index(v)));
+      out.seen[i] = depth.sees(&points[3 * std::size_t(a)], Index(v), g.point(Index(v)), out.clear[a]);
       ++i;
     });
   });
@@ -134,10 +144,10 @@ inline void update_node_visibility(Node_visibility& vis, const std::vector<Index
   for(Index a : moved)
   {
     is_moved[a] = 1;
-    vis.inside[a] = depth.is_strictly_inside(&points[3 * std::size_t(a)]);
+    test_node(depth, points, a, vis);
   }
   for(Index v = 0; v < g.number_of_vertices(); ++v)
-    if(label[v] < nn && is_moved[label[v]]) vis.blind[v] = is_blind(g, closed_vertex, points, depth, vis.inside, label, v);
+    if(label[v] < nn && is_moved[label[v]]) vis.blind[v] = is_blind(g, closed_vertex, points, depth, vis, label, v);
   for(std::size_t i = 0; i < vis.node.size(); ++i)
     if(is_moved[vis.node[i]]) vis.seen[i] = 2;
 }
@@ -170,7 +180,7 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
   auto sees = [&](Index v, Index a) {
     if(!inside[a]) return false;
     const int r = known->recorded(v, a);
-    return r >= 0 ? r == 1 : depth.sees(&points[3 * std::size_t(a)], v, g.point(v));
+    return r >= 0 ? r == 1 : depth.sees(&points[3 * std::size_t(a)], v, g.point(v), known->clear[a]);
   };
 
   std::vector<Index> pending;
