@@ -53,16 +53,14 @@ struct Skeleton_graph
 
     // Edges: one per pair of clusters joined by a mesh edge.
     using Pair = std::array<Index, 2>;
-    std::vector<Pair> edges =
-      parallel_collect<Pair>(surface.number_of_vertices(), parallel, [&](std::size_t v, std::vector<Pair>& out) {
+    const std::vector<Pair> edges =
+      parallel_collect_set<Pair>(surface.number_of_vertices(), parallel, [&](std::size_t v, std::vector<Pair>& out) {
         for(const Index* p = surface.neighbours_begin(Index(v)); p != surface.neighbours_end(Index(v)); ++p)
         {
           const Index a = label[v], b = label[*p];
           if(a < b) out.push_back({a, b});
         }
       });
-    internal::sort(edges.begin(), edges.end(), parallel);
-    edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     graph.set_edges_unordered(k, edges);
     for(Index c = 0; c < k; ++c)
       std::sort(graph.neighbours.begin() + graph.neighbour_begin[c],
@@ -71,15 +69,13 @@ struct Skeleton_graph
     // Inessential triangles: faces with three distinct labels.
     using Triple = std::array<Index, 3>;
     inessential =
-      parallel_collect<Triple>(surface.triangles.size(), parallel, [&](std::size_t i, std::vector<Triple>& out) {
+      parallel_collect_set<Triple>(surface.triangles.size(), parallel, [&](std::size_t i, std::vector<Triple>& out) {
         const auto& f = surface.triangles[i];
         Triple t = {label[f[0]], label[f[1]], label[f[2]]};
         if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return;
         std::sort(t.begin(), t.end());
         out.push_back(t);
       });
-    internal::sort(inessential.begin(), inessential.end(), parallel);
-    inessential.erase(std::unique(inessential.begin(), inessential.end()), inessential.end());
 
     // Essential triangles: 3-cliques of G that no face realises.
     essential.clear();

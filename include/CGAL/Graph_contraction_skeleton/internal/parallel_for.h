@@ -8,7 +8,7 @@
 //    runs in order;
 //  - a parallel sort of elements that have no distinct equivalent ones;
 //  - a loop whose iterations append to a list, in fixed chunks
-//    (parallel_collect);
+//    (parallel_collect), or to a sorted set (parallel_collect_set);
 //  - one task that reads nothing the caller writes meanwhile, run on
 //    another thread while the caller goes on (Concurrent_task).
 // Each computes the same thing whatever the threads, so the result does not
@@ -94,6 +94,33 @@ std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
   std::vector<T> out;
   out.reserve(total);
   for(const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  return out;
+}
+
+/// The sorted set of what `f(i, out)` appends to `out` for every i in
+/// [0, n): as parallel_collect(), but each chunk is sorted and rid of
+/// duplicates on its thread before the chunks are merged and sorted again,
+/// so that the last sort sees each element about once per chunk instead of
+/// once per occurrence (a pair of clusters shares many mesh edges). `T`
+/// must be a type for sort() (equal exactly when equivalent).
+template <class T, class F>
+std::vector<T> parallel_collect_set(std::size_t n, bool parallel, const F& f)
+{
+  const std::size_t chunks = 64;
+  std::vector<std::vector<T> > parts(chunks);
+  parallel_for(chunks, parallel, 1, [&](std::size_t c) {
+    std::vector<T>& part = parts[c];
+    for(std::size_t i = c * n / chunks, end = (c + 1) * n / chunks; i < end; ++i) f(i, part);
+    std::sort(part.begin(), part.end());
+    part.erase(std::unique(part.begin(), part.end()), part.end());
+  });
+  std::size_t total = 0;
+  for(const auto& p : parts) total += p.size();
+  std::vector<T> out;
+  out.reserve(total);
+  for(const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
+  sort(out.begin(), out.end(), parallel);
+  out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
 }
 
