@@ -52,25 +52,28 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   const std::size_t n = g.number_of_vertices();
   const std::size_t ne = g.edge_ends.size();
   std::vector<long> chi(k, 0);
-  for(Index v = 0; v < n; ++v) ++chi[label[v]];
+  std::vector<char> touches_border(k, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    ++chi[label[v]];
+    if(g.link[v] != Link_kind::cycle) touches_border[label[v]] = 1;
+  }
   // Cut edges (ends in two clusters) are numbered apart: only they enter
-  // the union-finds below, and with large clusters they are few.
-  std::vector<Index> cut(ne, no_index);
-  Index cuts = 0;
+  // the union-finds below, and with large clusters they are few; the
+  // passes after the faces' run over their list only.
+  std::vector<Index> cut(ne, no_index), cut_edges;
   for(Index e = 0; e < ne; ++e)
   {
     const Index a = label[g.edge_ends[e][0]], b = label[g.edge_ends[e][1]];
     if(a == b) --chi[a];
-    else cut[e] = cuts++;
+    else { cut[e] = Index(cut_edges.size()); cut_edges.push_back(e); }
   }
+  const Index cuts = Index(cut_edges.size());
   // Element 2i is cut edge i seen from its first endpoint's cluster, 2i + 1
   // from the other's.
   auto element = [&](Index e, Index from) { return 2 * cut[e] + (from == g.edge_ends[e][0] ? 0 : 1); };
   Union_find boundary(2 * std::size_t(cuts));
   Union_find contact(cuts);  // cut edges of one pair, joined along their common boundary
-  std::vector<char> touches_border(k, 0);
-  for(Index v = 0; v < n; ++v)
-    if(g.link[v] != Link_kind::cycle) touches_border[label[v]] = 1;
   for(std::size_t t = 0; t < g.triangles.size(); ++t)
   {
     const auto& f = g.triangles[t];
@@ -97,10 +100,9 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   }
   std::vector<long> loops(k, 0);
   std::vector<std::array<Index, 2> > pairs;
-  for(Index e = 0; e < ne; ++e)
+  for(Index i = 0; i < cuts; ++i)
   {
-    const Index i = cut[e];
-    if(i == no_index) continue;
+    const Index e = cut_edges[i];
     const Index u = g.edge_ends[e][0], w = g.edge_ends[e][1];
     if(boundary.find(2 * i) == 2 * i) ++loops[label[u]];
     if(boundary.find(2 * i + 1) == 2 * i + 1) ++loops[label[w]];
@@ -117,11 +119,10 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   if(out.multi_contact.empty()) return out;
   std::vector<Index> stretch(cuts, no_index);
   std::vector<Index> stretches_of_pair(out.multi_contact.size(), 0);
-  for(Index e = 0; e < ne; ++e)
+  for(Index e : cut_edges)
   {
     const Index u = g.edge_ends[e][0], w = g.edge_ends[e][1];
     const Index a = label[u], b = label[w];
-    if(a == b) continue;
     const std::array<Index, 2> key = {std::min(a, b), std::max(a, b)};
     auto it = std::lower_bound(out.multi_contact.begin(), out.multi_contact.end(), key);
     if(it == out.multi_contact.end() || *it != key) continue;
