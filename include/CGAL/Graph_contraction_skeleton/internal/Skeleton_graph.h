@@ -53,29 +53,35 @@ struct Skeleton_graph
 
     // Edges: one per pair of clusters joined by a mesh edge.
     using Pair = std::array<Index, 2>;
+    using Triple = std::array<Index, 3>;
+    const bool identity = is_identity(label, k);
     const std::vector<Pair> edges =
-      parallel_collect_set<Pair>(surface.number_of_vertices(), parallel, [&](std::size_t v, std::vector<Pair>& out) {
-        for(const Index* p = surface.neighbours_begin(Index(v)); p != surface.neighbours_end(Index(v)); ++p)
-        {
-          const Index a = label[v], b = label[*p];
-          if(a < b) out.push_back({a, b});
-        }
-      });
+      identity ? sorted_mesh_edges(surface)
+               : parallel_collect_set<Pair>(surface.number_of_vertices(), parallel,
+                                            [&](std::size_t v, std::vector<Pair>& out) {
+                                              for(const Index* p = surface.neighbours_begin(Index(v));
+                                                  p != surface.neighbours_end(Index(v)); ++p)
+                                              {
+                                                const Index a = label[v], b = label[*p];
+                                                if(a < b) out.push_back({a, b});
+                                              }
+                                            });
     graph.set_edges_unordered(k, edges);
     for(Index c = 0; c < k; ++c)
       std::sort(graph.neighbours.begin() + graph.neighbour_begin[c],
                 graph.neighbours.begin() + graph.neighbour_begin[c + 1]);
 
     // Inessential triangles: faces with three distinct labels.
-    using Triple = std::array<Index, 3>;
     inessential =
-      parallel_collect_set<Triple>(surface.triangles.size(), parallel, [&](std::size_t i, std::vector<Triple>& out) {
-        const auto& f = surface.triangles[i];
-        Triple t = {label[f[0]], label[f[1]], label[f[2]]};
-        if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return;
-        std::sort(t.begin(), t.end());
-        out.push_back(t);
-      });
+      identity ? sorted_mesh_triangles(surface)
+               : parallel_collect_set<Triple>(surface.triangles.size(), parallel,
+                                              [&](std::size_t i, std::vector<Triple>& out) {
+                                                const auto& f = surface.triangles[i];
+                                                Triple t = {label[f[0]], label[f[1]], label[f[2]]};
+                                                if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return;
+                                                std::sort(t.begin(), t.end());
+                                                out.push_back(t);
+                                              });
 
     // Essential triangles: 3-cliques of G that no face realises.
     essential.clear();
@@ -111,6 +117,56 @@ struct Skeleton_graph
   }
 
 private:
+  // Whether every vertex is its own cluster (the start of every attempt):
+  // then G is the mesh, and its sorted edges and faces come from each
+  // vertex's few neighbours and faces, without a sort of them all.
+  static bool is_identity(const std::vector<Index>& label, std::size_t k)
+  {
+    if(label.size() != k) return false;
+    for(Index v = 0; v < k; ++v)
+      if(label[v] != v) return false;
+    return true;
+  }
+
+  // The mesh edges (u, w), u < w, in lexicographic order.
+  static std::vector<std::array<Index, 2> > sorted_mesh_edges(const Surface_graph& g)
+  {
+    std::vector<std::array<Index, 2> > out;
+    out.reserve(g.neighbours.size() / 2);
+    for(Index u = 0; u < g.number_of_vertices(); ++u)
+    {
+      const std::size_t first = out.size();
+      for(const Index* p = g.neighbours_begin(u); p != g.neighbours_end(u); ++p)
+        if(*p > u) out.push_back({u, *p});
+      std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+      out.erase(std::unique(out.begin() + std::ptrdiff_t(first), out.end()), out.end());
+    }
+    return out;
+  }
+
+  // The faces with three distinct vertices, corners sorted, in
+  // lexicographic order, each once: from each vertex, the faces of which
+  // it is the smallest corner.
+  static std::vector<std::array<Index, 3> > sorted_mesh_triangles(const Surface_graph& g)
+  {
+    std::vector<std::array<Index, 3> > out;
+    out.reserve(g.triangles.size());
+    for(Index u = 0; u < g.number_of_vertices(); ++u)
+    {
+      const std::size_t first = out.size();
+      for(Index j = g.triangle_begin[u]; j < g.triangle_begin[u + 1]; ++j)
+      {
+        std::array<Index, 3> t = g.triangles[g.vertex_triangles[j]];
+        if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) continue;
+        std::sort(t.begin(), t.end());
+        if(t[0] == u) out.push_back(t);
+      }
+      std::sort(out.begin() + std::ptrdiff_t(first), out.end());
+      out.erase(std::unique(out.begin() + std::ptrdiff_t(first), out.end()), out.end());
+    }
+    return out;
+  }
+
   // Eq. 1: w_i = 1 / (area of the G-triangles around node i), normalised by
   // the mean triangle area so that it does not depend on the mesh's scale;
   // a node with no triangle weighs 1e6.
