@@ -57,14 +57,11 @@ struct Skeleton_graph
     const bool identity = is_identity(label, k);
     const std::vector<Pair> edges =
       identity ? sorted_mesh_edges(surface)
-               : parallel_collect_set<Pair>(surface.number_of_vertices(), parallel,
-                                            [&](std::size_t v, std::vector<Pair>& out) {
-                                              for(const Index* p = surface.neighbours_begin(Index(v));
-                                                  p != surface.neighbours_end(Index(v)); ++p)
-                                              {
-                                                const Index a = label[v], b = label[*p];
-                                                if(a < b) out.push_back({a, b});
-                                              }
+               : parallel_collect_set<Pair>(surface.edge_ends.size(), parallel,
+                                            [&](std::size_t e, std::vector<Pair>& out) {
+                                              const Index a = label[surface.edge_ends[e][0]];
+                                              const Index b = label[surface.edge_ends[e][1]];
+                                              if(a != b) out.push_back({std::min(a, b), std::max(a, b)});
                                             });
     graph.set_edges_unordered(k, edges);
     for(Index c = 0; c < k; ++c)

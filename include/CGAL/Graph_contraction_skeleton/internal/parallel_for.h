@@ -18,7 +18,10 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_PARALLEL_FOR_H
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
+#include <cstdint>
+#include <type_traits>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
@@ -97,6 +100,27 @@ std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
   return out;
 }
 
+/// Sorts `v` and removes its duplicates. Pairs of 32-bit indices are
+/// sorted as 64-bit keys (the same order as the pairs', lexicographic),
+/// which compares faster.
+template <class T>
+void sort_unique(std::vector<T>& v)
+{
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+}
+
+template <class I, typename std::enable_if<sizeof(I) == 4 && std::is_unsigned<I>::value, int>::type = 0>
+void sort_unique(std::vector<std::array<I, 2> >& v)
+{
+  std::vector<std::uint64_t> keys(v.size());
+  for(std::size_t i = 0; i < v.size(); ++i) keys[i] = (std::uint64_t(v[i][0]) << 32) | std::uint64_t(v[i][1]);
+  std::sort(keys.begin(), keys.end());
+  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+  v.resize(keys.size());
+  for(std::size_t i = 0; i < keys.size(); ++i) v[i] = {I(keys[i] >> 32), I(keys[i] & 0xffffffffu)};
+}
+
 /// The sorted set of what `f(i, out)` appends to `out` for every i in
 /// [0, n): as parallel_collect(), but each chunk is sorted and rid of
 /// duplicates on its thread before the chunks are merged and sorted again,
@@ -111,8 +135,7 @@ std::vector<T> parallel_collect_set(std::size_t n, bool parallel, const F& f)
   parallel_for(chunks, parallel, 1, [&](std::size_t c) {
     std::vector<T>& part = parts[c];
     for(std::size_t i = c * n / chunks, end = (c + 1) * n / chunks; i < end; ++i) f(i, part);
-    std::sort(part.begin(), part.end());
-    part.erase(std::unique(part.begin(), part.end()), part.end());
+    sort_unique(part);
   });
   std::size_t total = 0;
   for(const auto& p : parts) total += p.size();
