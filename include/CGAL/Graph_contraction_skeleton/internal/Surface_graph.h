@@ -131,16 +131,19 @@ int count_link_runs(const Surface_graph& g, Index v, const InSet& in_set)
   const Link_kind kind = g.link[v];
   if(kind != Link_kind::unordered)
   {
+    // A run starts at every neighbour in the set whose predecessor is not;
+    // in a fan the first neighbour has none. Each neighbour is asked once.
+    const bool first = in_set(b[0]);
+    bool previous = first, all = first;
     int runs = 0;
-    bool all = true;
-    for(std::size_t i = 0; i < k; ++i)
+    for(std::size_t i = 1; i < k; ++i)
     {
       const bool in = in_set(b[i]);
       all = all && in;
-      if(!in) continue;
-      if(i == 0) { if(kind == Link_kind::fan || !in_set(b[k - 1])) ++runs; }
-      else if(!in_set(b[i - 1])) ++runs;
+      if(in && !previous) ++runs;
+      previous = in;
     }
+    if(first && (kind == Link_kind::fan || !previous)) ++runs;  // `previous`: the last neighbour
     return (all && kind == Link_kind::cycle) ? 1 : runs;
   }
   // Unordered: connected components of the induced subgraph on the neighbours.
