@@ -111,10 +111,10 @@ public:
     return std::make_pair(d2 < best2_, -d2);
   }
 
-  bool found() const { return best_ != no_triangle; }
+  /// The closest triangle and point found (after start_from() and the
+  /// traversal).
   std::size_t triangle() const { return best_; }
   const double* point() const { return p_; }
-  double squared_distance() const { return best2_; }
 
 private:
   static constexpr std::size_t no_triangle = std::numeric_limits<std::size_t>::max();

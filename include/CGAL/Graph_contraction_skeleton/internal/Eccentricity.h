@@ -197,7 +197,7 @@ public:
 
   /// A radius around `x` within which there is no surface point, for
   /// sees(): a little less than the distance to the surface, so that
-  /// rounding cannot put a triangle inside it; 0 outside the shape's tree.
+  /// rounding cannot put a triangle inside it; 0 without triangles.
   double clear_radius(const double x[3]) const
   {
     if(empty()) return 0;

@@ -38,8 +38,6 @@ public:
     return it->second;
   }
 
-  void clear() { values_.clear(); }
-
 private:
   using Key = std::array<std::uint64_t, 4>;
 

@@ -7,8 +7,8 @@
 //    `parallel` set, the range is split among TBB's threads; otherwise it
 //    runs in order;
 //  - a parallel sort of elements that have no distinct equivalent ones;
-//  - a loop whose iterations append to a list, in fixed chunks
-//    (parallel_collect), or to a sorted set (parallel_collect_set);
+//  - a loop whose iterations append to a sorted set, in fixed chunks
+//    (parallel_collect_set);
 //  - one task that reads nothing the caller writes meanwhile, run on
 //    another thread while the caller goes on (Concurrent_task).
 // Each computes the same thing whatever the threads, so the result does not
@@ -81,25 +81,6 @@ void sort(RandomAccessIterator begin, RandomAccessIterator end, bool parallel)
   std::sort(begin, end);
 }
 
-/// What `f(i, out)` appends to `out` for every i in [0, n), concatenated in
-/// the order of i: the ranges are cut into a fixed number of chunks, each
-/// with its own vector, so the sequence is the same whatever the threads.
-template <class T, class F>
-std::vector<T> parallel_collect(std::size_t n, bool parallel, const F& f)
-{
-  const std::size_t chunks = 64;
-  std::vector<std::vector<T> > parts(chunks);
-  parallel_for(chunks, parallel, 1, [&](std::size_t c) {
-    for(std::size_t i = c * n / chunks, end = (c + 1) * n / chunks; i < end; ++i) f(i, parts[c]);
-  });
-  std::size_t total = 0;
-  for(const auto& p : parts) total += p.size();
-  std::vector<T> out;
-  out.reserve(total);
-  for(const auto& p : parts) out.insert(out.end(), p.begin(), p.end());
-  return out;
-}
-
 /// Sorts `v` and removes its duplicates. Pairs of 32-bit indices are
 /// sorted as 64-bit keys (the same order as the pairs', lexicographic),
 /// which compares faster.
@@ -122,11 +103,12 @@ void sort_unique(std::vector<std::array<I, 2> >& v)
 }
 
 /// The sorted set of what `f(i, out)` appends to `out` for every i in
-/// [0, n): as parallel_collect(), but each chunk is sorted and rid of
-/// duplicates on its thread before the chunks are merged and sorted again,
-/// so that the last sort sees each element about once per chunk instead of
-/// once per occurrence (a pair of clusters shares many mesh edges). `T`
-/// must be a type for sort() (equal exactly when equivalent).
+/// [0, n). The range is cut into a fixed number of chunks, each with its
+/// own vector, sorted and rid of duplicates on its thread; the chunks are
+/// then merged and sorted again, so that the last sort sees each element
+/// about once per chunk instead of once per occurrence (a pair of clusters
+/// shares many mesh edges). The result does not depend on the threads.
+/// `T` must be a type for sort() (equal exactly when equivalent).
 template <class T, class F>
 std::vector<T> parallel_collect_set(std::size_t n, bool parallel, const F& f)
 {
