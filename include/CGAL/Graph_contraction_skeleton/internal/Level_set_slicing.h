@@ -49,6 +49,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Point_memo.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
 
 #include <algorithm>
@@ -490,8 +491,7 @@ private:
       pairs.push_back({a, b});
       pairs.push_back({b, a});
     }
-    std::sort(pairs.begin(), pairs.end());
-    pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+    sort_unique(pairs);  // parallel_for.h: as 64-bit keys
     adj_begin_.assign(k_ + 1, 0);
     adj_.clear();
     for(const auto& p : pairs) { ++adj_begin_[p[0] + 1]; adj_.push_back(p[1]); }
