@@ -201,6 +201,29 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
   }
 }
 
+// Noise a hundredth of an edge long must not cost an arm. On
+// uneven_junction_5 it lifts the stub's tip just above a band boundary,
+// where it made an end piece of two vertices that was taken for a bump
+// (4 leaves of 5, recall 0.956, before split_tips() grew such a sliver's cap).
+BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
+{
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+  {
+    if(entry.name != "uneven_junction_5") continue;
+    gcs_test::Shape s = entry.make();
+    double mean_edge = 0;
+    for(auto e : s.mesh.edges()) mean_edge += PMP::edge_length(e, s.mesh);
+    mean_edge /= double(s.mesh.number_of_edges());
+    PMP::random_perturbation(s.mesh, 0.01 * mean_edge, CGAL::parameters::random_seed(1).do_project(false));
+    const Result r = check_closed_shape(s.name + " with 1% noise", s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+    BOOST_TEST(e.recall >= 0.99);
+    BOOST_TEST(e.precision >= 0.99);
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -19,8 +19,9 @@
 //     over the local radius and smoothed, is cut into bands `spacing` wide
 //     and at least `edges_per_band` edges wide; every connected piece of a
 //     band is a node (a ring, a cap or a junction); pieces meeting at a
-//     point are joined; a short arm's tip inside its junction's band becomes
-//     a piece of its own;
+//     point are joined; a short arm's tip inside its junction's band (or
+//     just above it, in a sliver piece) becomes a piece of its own with its
+//     cap;
 //  4. bumps, ends shorter than a cap, patches whose base runs along the
 //     surface, and tongues where two fronts met join their neighbour; an
 //     end on a junction stays when its tip sticks out of the junction's
@@ -739,11 +740,13 @@ private:
 
   /// Grows the cap of tip `m` in piece `c` (the vertices above `floor_value`
   /// connected to it) into `queue`, marked `id` in `cap_of`; true if it stays
-  /// inside `c`: no vertex above the floor outside it, and with `strict` no
-  /// neighbour of the cap at all. On false the marks are undone.
+  /// inside `c` (and `also`, if given): no vertex above the floor outside it,
+  /// and with `strict` no neighbour of the cap at all. On false the marks are
+  /// undone.
   bool flood_cap(Index m, Index c, Index id, double floor_value, bool strict, std::vector<Index>& cap_of,
-                 std::vector<Index>& queue) const
+                 std::vector<Index>& queue, Index also = no_index) const
   {
+    const auto own = [c, also](Index l) { return l == c || l == also; };
     queue.assign(1, m);
     cap_of[m] = id;
     bool contained = true;
@@ -752,8 +755,8 @@ private:
       {
         if(cap_of[*p] == id) continue;
         const bool below = value_[*p] < floor_value;
-        if(below && !(strict && label_[*p] != c)) continue;
-        if(label_[*p] != c || cap_of[*p] != no_index) { contained = false; break; }
+        if(below && !(strict && !own(label_[*p]))) continue;
+        if(!own(label_[*p]) || cap_of[*p] != no_index) { contained = false; break; }
         cap_of[*p] = id;
         queue.push_back(*p);
       }
@@ -792,12 +795,32 @@ private:
   void split_tips()
   {
     const std::size_t n = g_.number_of_vertices();
+    // A tip just above a band's boundary can make an end piece of one or
+    // two vertices (under 1% noise, the short arm of uneven_junction_5: two
+    // vertices 0.05 radii high), which prune_short_ends() cannot judge as a
+    // cap (End_protrusion). On a junction, such a sliver's cap is grown like
+    // that of a tip inside the junction's band, over both pieces, and the
+    // end takes it.
+    std::vector<std::size_t> members(k_, 0);
+    for(Index v = 0; v < n; ++v) ++members[label_[v]];
+    std::vector<char> sliver(k_, 0);
+    for(Index c = 0; c < k_; ++c)
+      sliver[c] = degree(c) == 1 && degree(*adj_begin(c)) >= 3 && members[c] < 3;
+    std::vector<long> junction_band(k_, std::numeric_limits<long>::max());  // per sliver, the band below it
+    for(const auto& e : g_.edge_ends)
+      for(int k = 0; k < 2; ++k)
+      {
+        const Index c = label_[e[k]];
+        if(sliver[c] && label_[e[1 - k]] == *adj_begin(c)) junction_band[c] = std::min(junction_band[c], band_[e[1 - k]]);
+      }
     std::vector<Index> cap_of(n, no_index), queue;
-    std::size_t added = 0;
+    std::size_t added = 0, grown = 0;
     for(Index m = 0; m < n; ++m)
     {
+      if(cap_of[m] != no_index) continue;  // in a cap already (maybe of a new piece)
       const Index c = label_[m];
-      if(degree(c) < 2 || cap_of[m] != no_index) continue;
+      const bool on_sliver = sliver[c] != 0;
+      if(degree(c) < 2 && !on_sliver) continue;
       bool peak = true;
       for(const Index* p = g_.neighbours_begin(m); p != g_.neighbours_end(m) && peak; ++p)
         peak = value_[*p] < value_[m] || (value_[*p] == value_[m] && *p > m);
@@ -805,23 +828,25 @@ private:
       // The cap down to a quarter circle below the tip; where that crosses
       // the band's lower boundary (a tip near it), the part of the cap in
       // the band's upper half, which must not touch another piece at all.
-      const Index id = Index(k_ + added);
-      const double band_floor = double(band_[m]) * spacing_;
-      bool contained = flood_cap(m, c, id, value_[m] - cap, false, cap_of, queue);
+      const Index home = on_sliver ? *adj_begin(c) : c, also = on_sliver ? c : no_index;
+      const Index id = on_sliver ? c : Index(k_ + added);
+      const double band_floor = double(on_sliver ? junction_band[c] : band_[m]) * spacing_;
+      bool contained = flood_cap(m, home, id, value_[m] - cap, false, cap_of, queue, also);
       if(!contained && value_[m] - cap < band_floor)
-        contained = flood_cap(m, c, id, 0.5 * (band_floor + value_[m]), true, cap_of, queue);
+        contained = flood_cap(m, home, id, 0.5 * (band_floor + value_[m]), true, cap_of, queue, also);
       // What is left of the piece must stay in one piece: a cap across a
       // narrow band would cut it in two (and a cycle through it).
-      if(contained && !connected_without(c, id, cap_of))
+      if(contained && !connected_without(home, id, cap_of))
       {
         for(Index v : queue) cap_of[v] = no_index;
         contained = false;
       }
       if(!contained) continue;
       for(Index v : queue) label_[v] = id;
-      ++added;
+      if(on_sliver) { sliver[c] = 0; ++grown; }
+      else ++added;
     }
-    if(added == 0) return;
+    if(added == 0 && grown == 0) return;
     k_ += added;
     adjacency();
   }
