@@ -648,7 +648,7 @@ private:
       // the arm's (an oblique patch of its cap); its node can lie in the
       // junction. They only bound the radius of a tongue, below.
       double X[3];
-      const bool has_cap = cap_centre(t, J, r_arm, X);
+      const bool has_cap = cap_centre(c, t, J, r_arm, X);
       if(has_cap) r_wide = std::max(r_wide, s_.depth(X));
       r_arm = has_cap ? s_.depth(X) : r_wide;
       if(out < r_arm) return out / r_arm;
@@ -673,15 +673,23 @@ private:
       return out / r_arm;
     }
 
-    /// The centre of the cap at tip `t`: climbed to (climb_to_medial_point())
-    /// from half the end's radius inside the tip, towards `J`. False if the
-    /// start is outside, or if the climb slid along an axis (it ends more than
-    /// twice its depth from the tip).
-    bool cap_centre(const double* t, const double* J, double r_arm, double X[3]) const
+    /// The centre of the cap of end `c` at tip `t`: climbed to
+    /// (climb_to_medial_point()) from half the end's radius inside the tip,
+    /// towards `J`, or where that start is outside (on a coarse mesh, the
+    /// tip vertex can lie on the side of the cap, the junction's centre off
+    /// the arm's axis), towards the end's node if that is inside. False if
+    /// both starts are outside, or if the climb slid along an axis (it ends
+    /// more than twice its depth from the tip).
+    bool cap_centre(Index c, const double* t, const double* J, double r_arm, double X[3]) const
     {
-      const double towards = length_between(J, t);
-      if(!(towards > 0)) return false;
-      for(int j = 0; j < 3; ++j) X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (J[j] - t[j]) / towards;
+      const auto start = [&](const double* towards_point) {
+        const double towards = length_between(towards_point, t);
+        if(!(towards > 0)) return false;
+        for(int j = 0; j < 3; ++j)
+          X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (towards_point[j] - t[j]) / towards;
+        return s_.inside(X);
+      };
+      if(!start(J) && !(node_inside(c) && start(nodes().point(c)))) return false;
       if(!s_.climb_to_medial_point(X)) return false;
       return length_between(X, t) <= 2 * s_.depth(X);
     }
@@ -891,7 +899,7 @@ private:
       if(protruding.of(c, J, r_arm, tip) < 1.0) continue;
       double* x = &out.xyz[3 * std::size_t(c)];
       double y[3];
-      if(!protruding.cap_centre(g_.point(tip), J, r_arm, y)) continue;
+      if(!protruding.cap_centre(c, g_.point(tip), J, r_arm, y)) continue;
       // A node inside, deep enough and no nearer the tip than the cap's
       // centre stays (a level curve's centroid below the cap).
       if(inside(x) && depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
