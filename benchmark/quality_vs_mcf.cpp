@@ -107,7 +107,12 @@ const char* const quick_generated[] = {"capsule", "torus", "genus2", "tube_junct
 const char* const quick_cgal[] = {"elephant"};
 
 // The clean meshes whose noisy and remeshed copies are run, by their row name.
-const char* const perturbed_bases[] = {"elephant", "knot1", "genus2", "tube_junction_4", "trefoil_knot"};
+// The generated ones' copies are also measured against the ground truth: the
+// stars with a stub two radii long and the thin tube on a thick body are where
+// noise or a coarser mesh most easily costs or adds an arm.
+const char* const perturbed_bases[] = {"elephant",          "knot1",             "genus2",
+                                       "tube_junction_4",   "trefoil_knot",      "uneven_junction_3",
+                                       "uneven_junction_5", "uneven_junction_6", "thin_tube_on_body"};
 
 struct Perturbation
 {
@@ -531,6 +536,7 @@ struct Case_result
   bool load_failed = false;  // an error, not a "cannot read"
   Mesh_info info;
   long expected_genus = -1;
+  bool has_truth = false;  // a ground-truth skeleton (generated shapes and their copies)
   std::string note;
   std::array<Method_result, 2> method;
   bool loaded() const { return load_status.empty(); }
@@ -880,6 +886,22 @@ std::vector<Target> targets()
                  v = percent(r.hausdorff_over_diagonal);
                  return r.hausdorff_over_diagonal <= 0.02;
                }});
+  // The issue's evaluator also judges noisy and coarse copies against the
+  // known skeleton: the ground-truth targets on the generated shapes' copies.
+  auto perturbed_truth = [](const Case_result& c) { return c.set == Set::PERTURBED && c.loaded() && c.has_truth; };
+  t.push_back({"(extra) recall and precision ≥ 0.99, leaves = truth's", "perturbed copies of generated shapes",
+               perturbed_truth, [truth](const Case_result& c, int m, std::string& v) {
+                 const gcs::Ground_truth_evaluation& g = truth(c, m);
+                 v = "recall " + fraction(g.recall) + ", precision " + fraction(g.precision) + ", leaves " +
+                     std::to_string(g.skeleton_leaves) + " / " + std::to_string(g.truth_leaves);
+                 return g.recall >= 0.99 && g.precision >= 0.99 && g.skeleton_leaves == g.truth_leaves;
+               }});
+  t.push_back({"(extra) node error mean ≤ 6%, p95 ≤ 20% of the local radius", "perturbed copies of generated shapes",
+               perturbed_truth, [truth](const Case_result& c, int m, std::string& v) {
+                 const gcs::Ground_truth_evaluation& g = truth(c, m);
+                 v = "mean " + fixed(g.node_error_mean, 3) + ", p95 " + fixed(g.node_error_p95, 3);
+                 return g.node_error_mean <= 0.06 && g.node_error_p95 <= 0.20;
+               }});
   // The same measures on the shared meshes, outside the issue's sets.
   t.push_back({"(extra) topology ok", "shared, closed", shared, topology});
   t.push_back({"(extra) every node inside", "shared, closed", shared, inside});
@@ -1165,6 +1187,7 @@ int main(int argc, char** argv)
           loaded.note += std::string(loaded.note.empty() ? "" : "; ") + "faces triangulated (PMP::triangulate_faces)";
         }
         truth_source = &loaded;
+        result.has_truth = loaded.has_truth;
         result.info = info_of(loaded.mesh);
         result.expected_genus = loaded.expected_genus;
         result.note = loaded.note;
