@@ -208,9 +208,11 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
 BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
 {
   namespace PMP = CGAL::Polygon_mesh_processing;
+  bool found = false;
   for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
   {
     if(entry.name != "uneven_junction_5") continue;
+    found = true;
     gcs_test::Shape s = entry.make();
     double mean_edge = 0;
     for(auto e : s.mesh.edges()) mean_edge += PMP::edge_length(e, s.mesh);
@@ -222,6 +224,7 @@ BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
     BOOST_TEST(e.recall >= 0.99);
     BOOST_TEST(e.precision >= 0.99);
   }
+  BOOST_TEST(found, "uneven_junction_5 is in the catalogue");
 }
 
 BOOST_AUTO_TEST_SUITE_END()
