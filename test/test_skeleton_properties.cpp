@@ -135,18 +135,21 @@ gcs::Ground_truth_evaluation against_truth(const gcs_test::Shape& s, const Skele
   return gcs::evaluate_against_ground_truth(skeleton, truth);
 }
 
+/// The catalogue shape `name`, meshed; throws if there is none.
+gcs_test::Shape catalogue_shape(const std::string& name)
+{
+  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
+    if(entry.name == name) return entry.make();
+  throw std::invalid_argument("no catalogue shape named " + name);
+}
+
 /// Skeletonizes the catalogue shape `name` with the default parameters and
 /// measures it against its ground truth.
 gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
 {
-  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
-    if(entry.name == name)
-    {
-      gcs_test::Shape s = entry.make();
-      const Result r = skeletonize(s.mesh);
-      return against_truth(s, r.skeleton);
-    }
-  throw std::invalid_argument("no catalogue shape named " + name);
+  gcs_test::Shape s = catalogue_shape(name);
+  const Result r = skeletonize(s.mesh);
+  return against_truth(s, r.skeleton);
 }
 } // namespace
 
@@ -207,24 +210,15 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
 // (4 leaves of 5, recall 0.956, before split_tips() grew such a sliver's cap).
 BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
 {
-  namespace PMP = CGAL::Polygon_mesh_processing;
-  bool found = false;
-  for(const gcs_test::Named_shape& entry : gcs_test::ground_truth_catalogue())
-  {
-    if(entry.name != "uneven_junction_5") continue;
-    found = true;
-    gcs_test::Shape s = entry.make();
-    double mean_edge = 0;
-    for(auto e : s.mesh.edges()) mean_edge += PMP::edge_length(e, s.mesh);
-    mean_edge /= double(s.mesh.number_of_edges());
-    PMP::random_perturbation(s.mesh, 0.01 * mean_edge, CGAL::parameters::random_seed(1).do_project(false));
-    const Result r = check_closed_shape(s.name + " with 1% noise", s.mesh, s.genus);
-    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-    BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-    BOOST_TEST(e.recall >= 0.99);
-    BOOST_TEST(e.precision >= 0.99);
-  }
-  BOOST_TEST(found, "uneven_junction_5 is in the catalogue");
+  gcs_test::Shape s = catalogue_shape("uneven_junction_5");
+  const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
+  CGAL::Polygon_mesh_processing::random_perturbation(s.mesh, 0.01 * mean_edge,
+                                                      CGAL::parameters::random_seed(1).do_project(false));
+  const Result r = check_closed_shape(s.name + " with 1% noise", s.mesh, s.genus);
+  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+  BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+  BOOST_TEST(e.recall >= 0.99);
+  BOOST_TEST(e.precision >= 0.99);
 }
 
 BOOST_AUTO_TEST_SUITE_END()
@@ -279,9 +273,7 @@ BOOST_AUTO_TEST_CASE(noisy_remeshed_and_coarse_copies)
   for(auto m : {std::make_pair("elephant.off", 3L), std::make_pair("knot1.off", 1L), std::make_pair("hand.off", 0L)})
   {
     const Mesh original = read_cgal_mesh(m.first);
-    double mean_edge = 0;
-    for(auto e : original.edges()) mean_edge += PMP::edge_length(e, original);
-    mean_edge /= double(original.number_of_edges());
+    const double mean_edge = gcs_test::mesh_topology(original).mean_edge;
     {
       Mesh noisy = original;
       PMP::random_perturbation(noisy, 0.02 * mean_edge, CGAL::parameters::random_seed(1));
