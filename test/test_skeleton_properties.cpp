@@ -221,6 +221,21 @@ BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
   BOOST_TEST(e.precision >= 0.99);
 }
 
+// Where a ladder's rung meets its rail, the slicing's pieces lean across
+// the corner and an edge between two of them cut the inside of the corner,
+// off both axes: on loops_2, recall 0.978 and precision 0.9945, before
+// subdivide_edges_near_surface() gave such an edge a node at the corner's
+// centre (with a cluster of its own: check_closed_shape's guarantees).
+BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
+{
+  gcs_test::Shape s = catalogue_shape("loops_2");
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+  BOOST_TEST(e.recall >= 0.99);
+  BOOST_TEST(e.precision >= 0.99);
+  BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

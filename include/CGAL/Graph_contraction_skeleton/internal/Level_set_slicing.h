@@ -38,7 +38,10 @@
 //     short arm's end, the centre of its cap's inscribed ball); a
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches, or, if some of its edges leave the shape from there,
-//     moves where it sees all its neighbours.
+//     moves where it sees all its neighbours; last, an edge that passes
+//     close to the surface (it cuts the inside of a corner) gets a node
+//     where the climb from its shallowest point ends, with a cluster of its
+//     own (medial_edge_subdivision.h).
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries
@@ -49,7 +52,9 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Point_memo.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/medial_edge_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
 
@@ -65,17 +70,6 @@
 namespace CGAL {
 namespace Graph_contraction_skeleton {
 namespace internal {
-
-/// The output skeleton: nodes, edges and the node of every surface vertex.
-struct Refined_skeleton
-{
-  std::vector<double> xyz;                  ///< 3 per node
-  std::vector<std::array<Index, 2> > edges; ///< (a, b) with a < b, sorted, unique
-  std::vector<Index> vertex_node;           ///< per surface vertex
-
-  std::size_t number_of_nodes() const { return xyz.size() / 3; }
-  const double* point(Index a) const { return &xyz[3 * std::size_t(a)]; }
-};
 
 class Level_set_slicing
 {
@@ -205,6 +199,11 @@ public:
     }
     place_junctions_in_sight(out);
     centre_on_cross_sections(out, 1);
+    subdivide_edges_near_surface(
+      g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
+      [this](double* x) { return climb_to_medial_point(x); },
+      [this](const double* a, const double* b) { return segment_inside(a, b); },
+      [this](const double* x, const double* p) { return sees_surface_point(x, p); });
     return out;
   }
 
@@ -1207,6 +1206,16 @@ private:
   bool segment_inside(const double* a, const double* b) const
   {
     return inside(a) && inside(b) && !crosses_(a, b);
+  }
+
+  /// Whether the surface point `p` is visible from `x` (inside): the
+  /// segment from x to a point a millionth of its length short of p meets
+  /// no surface.
+  bool sees_surface_point(const double* x, const double* p) const
+  {
+    double q[3];
+    for(int j = 0; j < 3; ++j) q[j] = p[j] + 1e-6 * (x[j] - p[j]);
+    return inside(x) && !crosses_(x, q);
   }
 
   /// 5. Nodes and edges.

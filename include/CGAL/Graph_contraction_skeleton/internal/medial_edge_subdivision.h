@@ -1,0 +1,208 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Algorithm 1, line 7 (refinement), the last step: an edge that cuts a
+// corner gets a node on the medial axis.
+//
+// Where a tube meets another at a right angle (a ladder's rung on its rail,
+// a rectangular loop's corner), the slicing's pieces can lean across the
+// corner, and the edge between two of them runs diagonally past the inner
+// side of the corner, close to the surface, away from both tubes' axes.
+// Such an edge is split by a new node: from the point of the edge nearest to
+// the surface, the climb to the deepest point (away from the closest
+// surface point) reaches the corner's centre. The new node takes the
+// vertices of the edge's two pieces that lie nearer to it than to their own
+// node (one connected patch), so every node keeps a non-empty connected
+// cluster.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_MEDIAL_EDGE_SUBDIVISION_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_MEDIAL_EDGE_SUBDIVISION_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+/// Splits every edge of `r` along which the shape is much thinner than at
+/// its ends: where the least depth (`depth(p)`, the distance to the
+/// surface) of nine points evenly spaced along it is less than `ratio`
+/// times the lesser depth of its two nodes. The new node is where
+/// `climb(x)` (towards a local maximum of the depth; false if x is outside),
+/// repeated while it gains, takes that point; it is kept only if it is inside (`inside(p)`) at least
+/// `ratio` times as deep as that lesser depth, within twice it of the
+/// edge, sees both nodes (`sees(p, q)`: the segment stays inside), and the
+/// two new edges both stay deeper than the old one did. Its cluster is the
+/// connected patch, around the vertex nearest to it, of the edge's two
+/// clusters' vertices that are nearer to it than to both nodes, plus what
+/// that patch cuts off either cluster (each keeps its largest piece, and
+/// the cut-off parts must be no larger than the patch); the split is not
+/// made if the patch is empty, takes a whole cluster, or if fewer of its
+/// vertices see the new node than saw their own (`sees_vertex(x, p)`:
+/// whether the surface point p is visible from x).
+/// Returns the number of nodes added.
+template <class Inside, class Depth, class Climb, class Sees, class SeesVertex>
+std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
+                                         const Depth& depth, const Climb& climb, const Sees& sees,
+                                         const SeesVertex& sees_vertex, double ratio = 0.5)
+{
+  const std::size_t n = g.number_of_vertices();
+  auto distance = [](const double* p, const double* q) {
+    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+  };
+  auto along = [](const double* a, const double* b, double t, double* p) {
+    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+  };
+  // The least depth along the segment from a to b at `samples` inner points
+  // (-1 if one is outside), and where it is.
+  auto least_depth = [&](const double* a, const double* b, int samples, double* where) {
+    double least = std::numeric_limits<double>::infinity();
+    for(int i = 1; i <= samples; ++i)
+    {
+      double p[3];
+      along(a, b, double(i) / double(samples + 1), p);
+      if(!inside(p)) return -1.;
+      const double d = depth(p);
+      if(d < least)
+      {
+        least = d;
+        if(where) for(int j = 0; j < 3; ++j) where[j] = p[j];
+      }
+    }
+    return least;
+  };
+  // The connected patches of the vertices in `members` labelled `c`, as
+  // runs of `order` (patch i is [start[i], start[i + 1])).
+  std::vector<char> seen(n, 0);
+  std::vector<Index> order, start;
+  auto patches = [&](const std::vector<Index>& label, Index c, const std::vector<Index>& members) {
+    order.clear();
+    start.clear();
+    for(Index s : members)
+    {
+      if(label[s] != c || seen[s]) continue;
+      start.push_back(Index(order.size()));
+      order.push_back(s);
+      seen[s] = 1;
+      for(std::size_t h = start.back(); h < order.size(); ++h)
+        for(const Index* p = g.neighbours_begin(order[h]); p != g.neighbours_end(order[h]); ++p)
+          if(label[*p] == c && !seen[*p]) { seen[*p] = 1; order.push_back(*p); }
+    }
+    start.push_back(Index(order.size()));
+    for(Index v : order) seen[v] = 0;
+  };
+
+  const std::vector<std::array<Index, 2> > edges = r.edges;
+  std::vector<std::array<Index, 2> > kept;
+  std::vector<Index> members, patch;
+  std::size_t added = 0;
+  for(const auto& e : edges)
+  {
+    const Index a = e[0], b = e[1];
+    std::array<double, 3> A, B;
+    for(int j = 0; j < 3; ++j) { A[j] = r.point(a)[j]; B[j] = r.point(b)[j]; }
+    auto keep = [&]() { kept.push_back(e); };
+    if(!inside(A.data()) || !inside(B.data())) { keep(); continue; }
+    const double reference = std::min(depth(A.data()), depth(B.data()));
+    double m[3];
+    const double least = least_depth(A.data(), B.data(), 9, m);
+    if(!(least >= 0) || least >= ratio * reference) { keep(); continue; }
+    // A climb takes steps of at most a quarter of its start's depth: from
+    // near the surface, it takes several.
+    bool climbed = true;
+    for(int round = 0; round < 16 && climbed; ++round)
+    {
+      const double before = depth(m);
+      climbed = climb(m) && depth(m) > 1.01 * before;
+    }
+    // The new node: inside, deep, near the edge, seeing both ends, and
+    // both new edges deeper than the old one.
+    double ab[3], am[3], l2 = 0, t = 0;
+    for(int j = 0; j < 3; ++j) { ab[j] = B[j] - A[j]; am[j] = m[j] - A[j]; l2 += ab[j] * ab[j]; t += ab[j] * am[j]; }
+    double foot[3];
+    along(A.data(), B.data(), l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0., foot);
+    if(!inside(m) || depth(m) < ratio * reference || distance(m, foot) > 2 * reference ||
+       !sees(A.data(), m) || !sees(m, B.data()) || !(least_depth(A.data(), m, 5, nullptr) > least) ||
+       !(least_depth(m, B.data(), 5, nullptr) > least))
+    {
+      keep();
+      continue;
+    }
+    // Its cluster.
+    members.clear();
+    for(Index v = 0; v < n; ++v)
+      if(r.vertex_node[v] == a || r.vertex_node[v] == b) members.push_back(v);
+    Index nearest = no_index;
+    double nearest_distance = std::numeric_limits<double>::infinity();
+    const Index c = Index(r.number_of_nodes());
+    std::vector<Index> label = r.vertex_node;
+    for(Index v : members)
+    {
+      const double dm = distance(g.point(v), m);
+      if(dm < distance(g.point(v), A.data()) && dm < distance(g.point(v), B.data()))
+      {
+        label[v] = c;
+        if(dm < nearest_distance) { nearest_distance = dm; nearest = v; }
+      }
+    }
+    if(nearest == no_index) { keep(); continue; }
+    // Only the patch around the nearest vertex moves to c.
+    patch.assign(1, nearest);
+    seen[nearest] = 1;
+    for(std::size_t h = 0; h < patch.size(); ++h)
+      for(const Index* p = g.neighbours_begin(patch[h]); p != g.neighbours_end(patch[h]); ++p)
+        if(label[*p] == c && !seen[*p]) { seen[*p] = 1; patch.push_back(*p); }
+    for(Index v : members)
+      if(label[v] == c && !seen[v]) label[v] = r.vertex_node[v];
+    for(Index v : patch) seen[v] = 0;
+    // What the patch cuts off a cluster (it was connected, so every such
+    // piece touches the patch) goes with it: a and b keep their largest
+    // piece.
+    bool emptied = false;
+    for(Index x : {a, b})
+    {
+      patches(label, x, members);
+      const std::size_t count = start.size() - 1;
+      if(count == 0) { emptied = true; break; }
+      std::size_t largest = 0;
+      for(std::size_t i = 1; i < count; ++i)
+        if(start[i + 1] - start[i] > start[largest + 1] - start[largest]) largest = i;
+      std::size_t cut_off = order.size() - (start[largest + 1] - start[largest]);
+      if(cut_off > patch.size()) { emptied = true; break; }
+      for(std::size_t i = 0; i < count; ++i)
+        if(i != largest)
+          for(Index h = start[i]; h < start[i + 1]; ++h) label[order[h]] = c;
+    }
+    if(emptied) { keep(); continue; }
+    // The new cluster's vertices see its node no worse than their own.
+    std::size_t seen_before = 0, seen_after = 0;
+    for(Index v : members)
+      if(label[v] == c)
+      {
+        seen_before += sees_vertex(r.point(r.vertex_node[v]), g.point(v));
+        seen_after += sees_vertex(m, g.point(v));
+      }
+    if(seen_after < seen_before) { keep(); continue; }
+    r.vertex_node.swap(label);
+    r.xyz.insert(r.xyz.end(), m, m + 3);
+    kept.push_back({a, c});
+    kept.push_back({b, c});
+    ++added;
+  }
+  std::sort(kept.begin(), kept.end());
+  r.edges.swap(kept);
+  return added;
+}
+
+}  // namespace internal
+}  // namespace Graph_contraction_skeleton
+}  // namespace CGAL
+
+#endif  // CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_MEDIAL_EDGE_SUBDIVISION_H
