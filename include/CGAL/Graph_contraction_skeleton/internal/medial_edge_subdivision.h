@@ -33,11 +33,15 @@ namespace internal {
 
 /// Splits every edge of `r` along which the shape is much thinner than at
 /// its ends: where the least depth (`depth(p)`, the distance to the
-/// surface) of nine points evenly spaced along it is less than `ratio`
-/// times the lesser depth of its two nodes. The new node is where
+/// surface) of nine points evenly spaced along it is less than `cut`
+/// times the lesser depth of its two nodes. (Where a tube turns a corner the
+/// edge's least depth is under a quarter of its ends'; at the saddle where
+/// two thick parts fuse it is nearer one half, and a node there comes and
+/// goes under 1% noise: `cut` = 0.3 tells them apart.) The new node is where
 /// `climb(x)` (towards a local maximum of the depth; false if x is outside),
-/// repeated while it gains, takes that point; it is kept only if it is inside (`inside(p)`) at least
-/// `ratio` times as deep as that lesser depth, within twice it of the
+/// repeated while it gains, takes that point; it is kept only if it is
+/// inside (`inside(p)`) at least `ratio` times as deep as that lesser
+/// depth, within twice it of the
 /// edge, sees both nodes (`sees(p, q)`: the segment stays inside), and the
 /// two new edges both stay deeper than the old one did. Its cluster is the
 /// connected patch, around the vertex nearest to it, of the edge's two
@@ -51,7 +55,7 @@ namespace internal {
 template <class Inside, class Depth, class Climb, class Sees, class SeesVertex>
 std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
                                          const Depth& depth, const Climb& climb, const Sees& sees,
-                                         const SeesVertex& sees_vertex, double ratio = 0.5)
+                                         const SeesVertex& sees_vertex, double cut = 0.3, double ratio = 0.5)
 {
   const std::size_t n = g.number_of_vertices();
   auto distance = [](const double* p, const double* q) {
@@ -113,7 +117,7 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     const double reference = std::min(depth(A.data()), depth(B.data()));
     double m[3];
     const double least = least_depth(A.data(), B.data(), 9, m);
-    if(!(least >= 0) || least >= ratio * reference) { keep(); continue; }
+    if(!(least >= 0) || least >= cut * reference) { keep(); continue; }
     // A climb takes steps of at most a quarter of its start's depth: from
     // near the surface, it takes several.
     bool climbed = true;
