@@ -272,6 +272,27 @@ BOOST_AUTO_TEST_CASE(vertices_move_to_a_cluster_whose_node_they_see)
   }
 }
 
+// Vertices that see no node but see a point of their node's edge get a
+// node there (a split edge: topology and leaves unchanged, clusters still
+// connected). Measured: the fraction of vertices that see their own node
+// went from 92.5% / 96.6% to 94.9% / 97.2% on these meshes (the issue's
+// target, 99.5%, is not met); the bounds are a little under the new values,
+// above the old ones.
+BOOST_AUTO_TEST_CASE(blind_vertices_get_a_node_on_an_edge)
+{
+  for(auto m : {std::make_pair("homer.off", 0.945), std::make_pair("triceratops.off", 0.970)})
+  {
+    Mesh mesh = read_cgal_mesh(m.first);
+    const Result r = check_closed_shape(m.first, mesh, 0);
+    BOOST_TEST_CONTEXT(m.first)
+    {
+      const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
+      BOOST_TEST(r.report.nodes_added_on_edges > 0u);
+      BOOST_TEST(e.reliability_own_node >= m.second);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
 {
   for(const char* name : {"hand.off", "dino.off", "armadillo.off"})

@@ -11,6 +11,7 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Level_set_slicing.h>
+#include <CGAL/Graph_contraction_skeleton/internal/edge_nodes_for_blind_vertices.h>
 #include <CGAL/Graph_contraction_skeleton/internal/visible_mapping.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
@@ -121,6 +122,7 @@ struct Skeletonization_report
   unsigned retries = 0;              ///< full restarts with another random seed
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
   std::size_t vertices_remapped = 0; ///< vertices moved to a neighbouring cluster whose node they see
+  std::size_t nodes_added_on_edges = 0; ///< nodes splitting an edge, for vertices that saw no node but saw the edge
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
   Time_breakdown time;               ///< of everything since construction
@@ -277,6 +279,7 @@ public:
       report.nodes_relocated = place_nodes_inside();
       report.nodes_relocated += refine();
       report.vertices_remapped = map_to_visible_nodes();
+      report.nodes_added_on_edges = add_nodes_on_edges_for_blind_vertices();
     }
     {
       Scoped_stopwatch watch(time_.topology_certificate);
@@ -373,15 +376,34 @@ public:
   /// clusters) is remapped in a copy, `converged_map_`.
   std::size_t map_to_visible_nodes()
   {
+    still_blind_.clear();
     const std::vector<char>& closed = closed_vertices();
     if(has_refined_)
       return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth(), settings_.parallel,
-                                           refined_.vertex_node, &refined_visibility_);
+                                           refined_.vertex_node, &refined_visibility_, &still_blind_);
     std::vector<double> points(3 * G_.number_of_nodes());
     for(Index a = 0; a < G_.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
     converged_map_ = clustering_.labels();
     return map_vertices_to_visible_nodes(surface_, closed, points, depth(), settings_.parallel, converged_map_);
+  }
+
+  /// After the visible mapping, the refined skeleton's vertices that still
+  /// see no node get nodes on their node's edges, where they see them
+  /// (edge_nodes_for_blind_vertices.h); then the blind vertices next to the
+  /// new nodes' clusters may join them (map_vertices_to_visible_nodes()).
+  /// Returns the number of nodes added.
+  std::size_t add_nodes_on_edges_for_blind_vertices()
+  {
+    if(!has_refined_) return 0;
+    const std::size_t added =
+      add_edge_nodes_for_blind_vertices(surface_, still_blind_, depth(), settings_.parallel, refined_);
+    if(added == 0) return 0;
+    const Node_visibility known = node_visibility_of_blind(surface_, refined_.xyz, depth(), settings_.parallel,
+                                                           refined_.vertex_node, still_blind_);
+    map_vertices_to_visible_nodes(surface_, closed_vertices(), refined_.xyz, depth(), settings_.parallel,
+                                  refined_.vertex_node, &known, &still_blind_);
+    return added;
   }
 
   /// Whether a refined skeleton has, per component, one connected piece with
@@ -947,6 +969,7 @@ private:
   bool slicing_has_input_topology_ = false;
   Node_visibility slicing_visibility_;  // of slicing_'s nodes, if it has the input topology
   Node_visibility refined_visibility_;  // the same, after refine() moved nodes inside
+  std::vector<char> still_blind_;        // per vertex, after the visible mapping: sees no node of its own
   mutable std::once_flag closed_made_;
   mutable std::vector<char> closed_vertex_;  // see closed_vertices()
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable

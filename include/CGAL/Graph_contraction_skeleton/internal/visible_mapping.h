@@ -92,20 +92,20 @@ inline void test_node(const Interior_depth& depth, const std::vector<double>& po
   vis.clear[a] = vis.inside[a] ? depth.clear_radius(x) : 0.;
 }
 
-inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
-                                       const std::vector<double>& points, const Interior_depth& depth,
-                                       bool parallel, const std::vector<Index>& label)
+/// node_visibility() for blind vertices already known (`blind`, per
+/// vertex: those that do not see their node): only the nodes and the blind
+/// vertices' candidates are tested.
+inline Node_visibility node_visibility_of_blind(const Surface_graph& g, const std::vector<double>& points,
+                                                const Interior_depth& depth, bool parallel,
+                                                const std::vector<Index>& label, std::vector<char> blind)
 {
   const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
   Node_visibility out;
   out.inside.assign(nn, 0);
   out.clear.assign(nn, 0.);
-  out.blind.assign(n, 0);
+  out.blind = std::move(blind);
   if(nn == 0 || depth.empty()) return out;
   parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), out); });
-  parallel_for(n, parallel, 256, [&](std::size_t v) {
-    out.blind[v] = is_blind(g, closed_vertex, points, depth, out, label, Index(v));
-  });
   // The neighbouring clusters' nodes of every blind vertex, and whether it
   // sees them.
   auto for_each_candidate = [&](Index v, auto&& f) { for_each_neighbouring_node(g, label, out.inside, v, f); };
@@ -128,6 +128,23 @@ inline Node_visibility node_visibility(const Surface_graph& g, const std::vector
     });
   });
   return out;
+}
+
+inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
+                                       const std::vector<double>& points, const Interior_depth& depth,
+                                       bool parallel, const std::vector<Index>& label)
+{
+  const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
+  if(nn == 0 || depth.empty()) return node_visibility_of_blind(g, points, depth, parallel, label, std::vector<char>(n, 0));
+  Node_visibility nodes;
+  nodes.inside.assign(nn, 0);
+  nodes.clear.assign(nn, 0.);
+  parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), nodes); });
+  std::vector<char> blind(n, 0);
+  parallel_for(n, parallel, 256, [&](std::size_t v) {
+    blind[v] = is_blind(g, closed_vertex, points, depth, nodes, label, Index(v));
+  });
+  return node_visibility_of_blind(g, points, depth, parallel, label, std::move(blind));
 }
 
 /// Brings `vis`, made by node_visibility() for the same labels, up to date
@@ -161,11 +178,14 @@ inline void update_node_visibility(Node_visibility& vis, const std::vector<Index
 /// Vertices that see no such node keep theirs. Sequential apart from the
 /// first visibility test of every vertex (node_visibility(), or `known` if
 /// given: it must be that of these points and labels), so the result does
-/// not depend on `parallel`. Returns the number of vertices reassigned.
+/// not depend on `parallel`. Returns the number of vertices reassigned;
+/// if `still_blind` is given, sets it to the vertices that still do not
+/// see their node.
 inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const std::vector<char>& closed_vertex,
                                                  const std::vector<double>& points, const Interior_depth& depth,
                                                  bool parallel, std::vector<Index>& label,
-                                                 const Node_visibility* known = nullptr)
+                                                 const Node_visibility* known = nullptr,
+                                                 std::vector<char>* still_blind = nullptr)
 {
   const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
   if(nn == 0 || depth.empty()) return 0;
@@ -230,6 +250,11 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
   }
   std::size_t moved = 0;
   for(std::size_t v = 0; v < n; ++v) moved += label[v] != before[v];
+  if(still_blind)
+  {
+    still_blind->assign(n, 0);
+    for(std::size_t v = 0; v < n; ++v) (*still_blind)[v] = blind[v] && label[v] == before[v];
+  }
   return moved;
 }
 

@@ -1,0 +1,378 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The last step of the refinement, after the visible mapping: nodes added
+// on the skeleton's edges for the vertices that still see no node.
+//
+// A vertex in a fold (the inside of a bent knee or elbow, a crease along a
+// limb) may see neither its own node nor that of any neighbouring cluster,
+// and yet see a point of one of its node's edges: the skeleton passes within
+// sight, between two nodes. Such a point becomes a
+// node, splitting the edge (the skeleton's curves, its topology and its
+// leaves stay as they were), and takes those vertices as its cluster.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_EDGE_NODES_FOR_BLIND_VERTICES_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_EDGE_NODES_FOR_BLIND_VERTICES_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
+
+#include <algorithm>
+#include <array>
+#include <limits>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+/// Adds nodes on the edges of `r` for the vertices `v` with `blind[v]`:
+/// those that do not see their node (Interior_depth::sees()), as
+/// map_vertices_to_visible_nodes() leaves them; the vertices given a new
+/// node are no longer blind.
+/// The slots of an edge are its `slots` inner points evenly spaced (which
+/// of them can be nodes: see below). Blind vertices are taken in
+/// patches (connected, of one cluster, in the order of their first vertex).
+/// A patch tries the slot, on its node's edges, nearest to its centroid:
+/// the largest connected part of the patch's vertices that see it becomes
+/// that slot's node's cluster, if the rest of their old cluster stays
+/// connected (and, where the slot already has a node, if the part touches
+/// its cluster); what is left of the patch tries the next slot so chosen,
+/// up to `attempts` slots in all. The result does not depend on `parallel`
+/// (only the visibility tests of a slot run in parallel). Returns the
+/// number of nodes added.
+inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std::vector<char>& blind,
+                                                     const Interior_depth& depth, bool parallel, Refined_skeleton& r,
+                                                     int slots = 7, int attempts = 4)
+{
+  const std::size_t nn = r.number_of_nodes(), n = g.number_of_vertices(), ne = r.edges.size();
+  if(nn == 0 || ne == 0 || depth.empty() || blind.size() != n) return 0;
+  std::vector<Index>& label = r.vertex_node;
+
+  // The edges of every node, and the slots: slot s = e * slots + i is the
+  // point at (i + 1) / (slots + 1) from edges[e][0] to edges[e][1].
+  std::vector<std::size_t> first_edge(nn + 1, 0);
+  for(const auto& e : r.edges)
+  {
+    ++first_edge[e[0] + 1];
+    ++first_edge[e[1] + 1];
+  }
+  for(std::size_t a = 0; a < nn; ++a) first_edge[a + 1] += first_edge[a];
+  std::vector<Index> node_edges(first_edge[nn]);
+  {
+    std::vector<std::size_t> at(first_edge.begin(), first_edge.end() - 1);
+    for(std::size_t e = 0; e < ne; ++e)
+    {
+      node_edges[at[r.edges[e][0]]++] = Index(e);
+      node_edges[at[r.edges[e][1]]++] = Index(e);
+    }
+  }
+  const std::size_t ns = ne * std::size_t(slots);
+  auto slot_point = [&](std::size_t s, double* p) {
+    const auto& e = r.edges[s / std::size_t(slots)];
+    const double t = double(s % std::size_t(slots) + 1) / double(slots + 1);
+    const double *a = r.point(e[0]), *b = r.point(e[1]);
+    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+  };
+  // Only the slots of edges of nodes with blind vertices are tested.
+  std::vector<char> node_has_blind(nn, 0);
+  for(std::size_t v = 0; v < n; ++v)
+    if(blind[v]) node_has_blind[label[v]] = 1;
+  // A slot can be a node if it is strictly inside, at least
+  // `centred_depth` times as deep as the edge's ends there (their depths
+  // interpolated: where the edge runs closer to the surface than its ends,
+  // a chord across a bend, a node on it would be off the medial curve), and
+  // on an edge between nodes of degree at most 2: near a junction the depth
+  // does not tell a node on the axis from one off it (on the generated
+  // shapes, nodes there were up to a third of a radius off the true curve:
+  // theta_curve's node error p95 0.144 -> 0.322, loops_10's 0.197 -> 0.249,
+  // also with the slots inside the junction's largest empty ball or on the
+  // junction's half of the edge left out).
+  constexpr double centred_depth = 0.85;
+  std::vector<char> node_needed(nn, 0);
+  for(const auto& e : r.edges)
+    if(node_has_blind[e[0]] || node_has_blind[e[1]]) node_needed[e[0]] = node_needed[e[1]] = 1;
+  std::vector<double> node_depth(nn, 0.);
+  parallel_for(nn, parallel, 16, [&](std::size_t a) {
+    if(node_needed[a] && depth.is_strictly_inside(r.point(Index(a))))
+      node_depth[a] = depth.clear_radius(r.point(Index(a)));
+  });
+  std::vector<char> slot_inside(ns, 0);
+  std::vector<double> slot_clear(ns, 0.);
+  parallel_for(ns, parallel, 16, [&](std::size_t s) {
+    const auto& e = r.edges[s / std::size_t(slots)];
+    if(!node_has_blind[e[0]] && !node_has_blind[e[1]]) return;
+    if(first_edge[e[0] + 1] - first_edge[e[0]] > 2 || first_edge[e[1] + 1] - first_edge[e[1]] > 2) return;
+    double p[3];
+    slot_point(s, p);
+    if(!depth.is_strictly_inside(p)) return;
+    const double t = double(s % std::size_t(slots) + 1) / double(slots + 1);
+    slot_clear[s] = depth.clear_radius(p);
+    slot_inside[s] = slot_clear[s] >= centred_depth * ((1 - t) * node_depth[e[0]] + t * node_depth[e[1]]);
+  });
+
+  // What every blind vertex sees, found out as asked: for each edge of
+  // its node, in the order of node_edges, one flag per slot (2: not known).
+  std::vector<std::size_t> first_seen(n + 1, 0);
+  for(std::size_t v = 0; v < n; ++v)
+    first_seen[v + 1] =
+      first_seen[v] + (blind[v] ? (first_edge[label[v] + 1] - first_edge[label[v]]) * std::size_t(slots) : 0);
+  std::vector<char> seen(first_seen[n], 2);
+  // The vertices of a set (`mark[v] == tag`) split in connected parts.
+  std::vector<Index> mark(n, no_index);
+  Index tag = 0;
+  auto parts = [&](const std::vector<Index>& set, std::vector<std::vector<Index> >& out) {
+    out.clear();
+    ++tag;
+    for(Index v : set) mark[v] = tag;
+    for(Index v : set)
+    {
+      if(mark[v] != tag) continue;
+      out.emplace_back();
+      std::vector<Index>& part = out.back();
+      mark[v] = no_index;
+      part.push_back(v);
+      for(std::size_t k = 0; k < part.size(); ++k)
+        for(const Index* q = g.neighbours_begin(part[k]); q != g.neighbours_end(part[k]); ++q)
+          if(mark[*q] == tag)
+          {
+            mark[*q] = no_index;
+            part.push_back(*q);
+          }
+    }
+  };
+  // Whether the vertices of node a's cluster outside `taken` are one
+  // non-empty connected set. Every part of that rest touches the taken
+  // vertices (the cluster was connected), so the rest is connected if the
+  // taken vertices' neighbours in it are: that is tried first within a band
+  // of `band_rings` rings around the taken vertices, and only if that fails
+  // in the whole cluster.
+  std::vector<std::size_t> cluster_size(nn, 0);
+  for(std::size_t v = 0; v < n; ++v) ++cluster_size[label[v]];
+  std::vector<Index> stack;
+  std::vector<Index> visit(n, no_index);
+  Index visit_tag = 0;
+  constexpr int band_rings = 3;
+  std::vector<Index> band, border;
+  std::vector<Index> band_mark(n, no_index);
+  Index band_tag = 0;
+  auto connects = [&](Index a, Index start, bool in_band) {
+    std::size_t reached = 1;
+    visit[start] = visit_tag;
+    stack.assign(1, start);
+    while(!stack.empty())
+    {
+      const Index u = stack.back();
+      stack.pop_back();
+      for(const Index* q = g.neighbours_begin(u); q != g.neighbours_end(u); ++q)
+        if(label[*q] == a && visit[*q] != visit_tag && (!in_band || band_mark[*q] == band_tag))
+        {
+          visit[*q] = visit_tag;
+          ++reached;
+          stack.push_back(*q);
+        }
+    }
+    return reached;
+  };
+  auto rest_connected = [&](Index a, const std::vector<Index>& taken) {
+    const std::size_t rest = cluster_size[a] - taken.size();
+    if(rest == 0) return false;
+    // The band and the border (the taken vertices' neighbours in the rest).
+    ++band_tag;
+    ++visit_tag;
+    for(Index v : taken) visit[v] = visit_tag;
+    border.clear();
+    band.clear();
+    for(Index v : taken)
+      for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
+        if(label[*q] == a && visit[*q] != visit_tag && band_mark[*q] != band_tag)
+        {
+          band_mark[*q] = band_tag;
+          border.push_back(*q);
+          band.push_back(*q);
+        }
+    if(border.empty()) return false;
+    for(int ring = 1, begin = 0; ring < band_rings; ++ring)
+    {
+      const std::size_t end = band.size();
+      for(std::size_t k = std::size_t(begin); k < end; ++k)
+        for(const Index* q = g.neighbours_begin(band[k]); q != g.neighbours_end(band[k]); ++q)
+          if(label[*q] == a && visit[*q] != visit_tag && band_mark[*q] != band_tag)
+          {
+            band_mark[*q] = band_tag;
+            band.push_back(*q);
+          }
+      begin = int(end);
+    }
+    connects(a, border[0], true);
+    bool all = true;
+    for(Index u : border) all = all && visit[u] == visit_tag;
+    if(all) return true;
+    ++visit_tag;
+    for(Index v : taken) visit[v] = visit_tag;
+    return connects(a, border[0], false) == rest;
+  };
+
+  // The patches, in the order of their first vertex.
+  std::vector<Index> slot_node(ns, no_index);
+  std::vector<std::pair<std::size_t, Index> > added;  // (slot, node)
+  std::vector<char> in_patch(n, 0);
+  std::vector<Index> patch, remaining, seers;
+  std::vector<std::vector<Index> > seer_parts;
+  std::vector<std::size_t> candidates;
+  constexpr std::size_t count_none = std::size_t(-1);
+  for(Index v0 = 0; v0 < n; ++v0)
+  {
+    if(!blind[v0] || in_patch[v0]) continue;
+    const Index a = label[v0];
+    patch.assign(1, v0);
+    in_patch[v0] = 1;
+    for(std::size_t k = 0; k < patch.size(); ++k)
+      for(const Index* q = g.neighbours_begin(patch[k]); q != g.neighbours_end(patch[k]); ++q)
+        if(blind[*q] && !in_patch[*q] && label[*q] == a)
+        {
+          in_patch[*q] = 1;
+          patch.push_back(*q);
+        }
+    std::sort(patch.begin(), patch.end());
+    remaining = patch;
+    const std::size_t na = first_edge[a + 1] - first_edge[a];
+    std::vector<char> forbidden(na * std::size_t(slots), 0);
+    for(int attempt = 0; attempt < attempts && !remaining.empty(); ++attempt)
+    {
+      // The candidates: on each of a's edges, the untried slot inside the
+      // shape nearest to the remaining vertices' centroid.
+      double c[3] = {0, 0, 0};
+      for(Index v : remaining)
+        for(int j = 0; j < 3; ++j) c[j] += g.point(v)[j];
+      for(int j = 0; j < 3; ++j) c[j] /= double(remaining.size());
+      candidates.clear();
+      double nearest_of_all = std::numeric_limits<double>::infinity();
+      for(std::size_t j = 0; j < na; ++j)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        std::size_t choice = count_none;
+        for(std::size_t k = j * std::size_t(slots); k < (j + 1) * std::size_t(slots); ++k)
+        {
+          const std::size_t s = std::size_t(node_edges[first_edge[a] + j]) * std::size_t(slots) + k % std::size_t(slots);
+          if(forbidden[k] || !slot_inside[s]) continue;
+          double p[3];
+          slot_point(s, p);
+          const double d = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]);
+          if(d < nearest)
+          {
+            nearest = d;
+            choice = k;
+          }
+        }
+        if(choice != count_none && (candidates.empty() || nearest < nearest_of_all))
+        {
+          candidates.assign(1, choice);
+          nearest_of_all = nearest;
+        }
+      }
+      if(candidates.empty()) break;
+      // Which of them the remaining vertices see.
+      parallel_for(remaining.size(), parallel, 32, [&](std::size_t i) {
+        const Index v = remaining[i];
+        for(std::size_t k : candidates)
+        {
+          char& known = seen[first_seen[v] + k];
+          if(known != 2) continue;
+          const std::size_t s = std::size_t(node_edges[first_edge[a] + k / std::size_t(slots)]) * std::size_t(slots) +
+                                k % std::size_t(slots);
+          double p[3];
+          slot_point(s, p);
+          known = depth.sees(p, v, g.point(v), slot_clear[s]);
+        }
+      });
+      // The one most of them see.
+      std::size_t best = count_none, best_count = 0;
+      for(std::size_t k : candidates)
+      {
+        std::size_t seers_of_k = 0;
+        for(Index v : remaining) seers_of_k += seen[first_seen[v] + k] == 1;
+        if(seers_of_k > best_count)
+        {
+          best = k;
+          best_count = seers_of_k;
+        }
+      }
+      for(std::size_t k : candidates) forbidden[k] = 1;
+      if(best == count_none) continue;
+      const std::size_t s = std::size_t(node_edges[first_edge[a] + best / std::size_t(slots)]) * std::size_t(slots) +
+                            best % std::size_t(slots);
+      seers.clear();
+      for(Index v : remaining)
+        if(seen[first_seen[v] + best] == 1) seers.push_back(v);
+      parts(seers, seer_parts);
+      std::size_t largest = 0;
+      for(std::size_t k = 1; k < seer_parts.size(); ++k)
+        if(seer_parts[k].size() > seer_parts[largest].size()) largest = k;
+      const std::vector<Index>& part = seer_parts[largest];
+      if(!rest_connected(a, part)) continue;
+      Index node = slot_node[s];
+      if(node != no_index)
+      {
+        bool touches = false;
+        for(Index v : part)
+          for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v) && !touches; ++q)
+            touches = label[*q] == node;
+        if(!touches) continue;
+      }
+      else
+      {
+        node = Index(nn + added.size());
+        slot_node[s] = node;
+        added.emplace_back(s, node);
+        double p[3];
+        slot_point(s, p);
+        r.xyz.insert(r.xyz.end(), p, p + 3);
+        cluster_size.push_back(0);
+      }
+      for(Index v : part)
+      {
+        label[v] = node;
+        blind[v] = 0;
+      }
+      cluster_size[a] -= part.size();
+      cluster_size[node] += part.size();
+      // What is left of the patch.
+      ++tag;
+      for(Index v : part) mark[v] = tag;
+      remaining.erase(std::remove_if(remaining.begin(), remaining.end(), [&](Index v) { return mark[v] == tag; }),
+                      remaining.end());
+    }
+  }
+  if(added.empty()) return 0;
+
+  // The split edges: each becomes the chain of its nodes, in slot order.
+  std::sort(added.begin(), added.end());
+  std::vector<std::array<Index, 2> > edges;
+  edges.reserve(ne + added.size());
+  std::size_t k = 0;
+  for(std::size_t e = 0; e < ne; ++e)
+  {
+    Index previous = r.edges[e][0];
+    for(; k < added.size() && added[k].first / std::size_t(slots) == e; ++k)
+    {
+      const Index node = added[k].second;
+      edges.push_back({std::min(previous, node), std::max(previous, node)});
+      previous = node;
+    }
+    const Index last = r.edges[e][1];
+    edges.push_back({std::min(previous, last), std::max(previous, last)});
+  }
+  std::sort(edges.begin(), edges.end());
+  r.edges.swap(edges);
+  return added.size();
+}
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif
