@@ -243,8 +243,9 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     std::vector<char> forbidden(na * std::size_t(slots), 0);
     for(int attempt = 0; attempt < attempts && !remaining.empty(); ++attempt)
     {
-      // The candidates: on each of a's edges, the untried slot inside the
-      // shape nearest to the remaining vertices' centroid.
+      // The candidate: of the untried slots of a's edges that can be
+      // nodes, the one nearest to the remaining vertices' centroid (the
+      // nearest of each edge's nearest).
       double c[3] = {0, 0, 0};
       for(Index v : remaining)
         for(int j = 0; j < 3; ++j) c[j] += g.point(v)[j];
@@ -275,7 +276,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
         }
       }
       if(candidates.empty()) break;
-      // Which of them the remaining vertices see.
+      // Which remaining vertices see it.
       parallel_for(remaining.size(), parallel, 32, [&](std::size_t i) {
         const Index v = remaining[i];
         for(std::size_t k : candidates)
@@ -289,7 +290,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
           known = depth.sees(p, v, g.point(v), slot_clear[s]);
         }
       });
-      // The one most of them see.
+      // Whether any does.
       std::size_t best = count_none, best_count = 0;
       for(std::size_t k : candidates)
       {

@@ -92,22 +92,14 @@ inline void test_node(const Interior_depth& depth, const std::vector<double>& po
   vis.clear[a] = vis.inside[a] ? depth.clear_radius(x) : 0.;
 }
 
-/// node_visibility() for blind vertices already known (`blind`, per
-/// vertex: those that do not see their node): only the nodes and the blind
-/// vertices' candidates are tested.
-inline Node_visibility node_visibility_of_blind(const Surface_graph& g, const std::vector<double>& points,
-                                                const Interior_depth& depth, bool parallel,
-                                                const std::vector<Index>& label, std::vector<char> blind)
+/// Records in `out`, whose `inside`, `clear` and `blind` are set, the
+/// nodes of the clusters of every blind vertex's neighbours and whether it
+/// sees them.
+inline void record_neighbouring_nodes(const Surface_graph& g, const std::vector<double>& points,
+                                      const Interior_depth& depth, bool parallel, const std::vector<Index>& label,
+                                      Node_visibility& out)
 {
-  const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
-  Node_visibility out;
-  out.inside.assign(nn, 0);
-  out.clear.assign(nn, 0.);
-  out.blind = std::move(blind);
-  if(nn == 0 || depth.empty()) return out;
-  parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), out); });
-  // The neighbouring clusters' nodes of every blind vertex, and whether it
-  // sees them.
+  const std::size_t n = g.number_of_vertices();
   auto for_each_candidate = [&](Index v, auto&& f) { for_each_neighbouring_node(g, label, out.inside, v, f); };
   out.first.assign(n + 1, 0);
   for(Index v = 0; v < n; ++v)
@@ -127,6 +119,19 @@ inline Node_visibility node_visibility_of_blind(const Surface_graph& g, const st
       ++i;
     });
   });
+}
+
+/// Every node tested (insideness, clear radius), no vertex blind yet.
+inline Node_visibility tested_nodes(std::size_t number_of_vertices, const std::vector<double>& points,
+                                    const Interior_depth& depth, bool parallel)
+{
+  const std::size_t nn = points.size() / 3;
+  Node_visibility out;
+  out.inside.assign(nn, 0);
+  out.clear.assign(nn, 0.);
+  out.blind.assign(number_of_vertices, 0);
+  if(nn == 0 || depth.empty()) return out;
+  parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), out); });
   return out;
 }
 
@@ -134,17 +139,28 @@ inline Node_visibility node_visibility(const Surface_graph& g, const std::vector
                                        const std::vector<double>& points, const Interior_depth& depth,
                                        bool parallel, const std::vector<Index>& label)
 {
-  const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
-  if(nn == 0 || depth.empty()) return node_visibility_of_blind(g, points, depth, parallel, label, std::vector<char>(n, 0));
-  Node_visibility nodes;
-  nodes.inside.assign(nn, 0);
-  nodes.clear.assign(nn, 0.);
-  parallel_for(nn, parallel, 64, [&](std::size_t a) { test_node(depth, points, Index(a), nodes); });
-  std::vector<char> blind(n, 0);
+  const std::size_t n = g.number_of_vertices();
+  Node_visibility out = tested_nodes(n, points, depth, parallel);
+  if(points.empty() || depth.empty()) return out;
   parallel_for(n, parallel, 256, [&](std::size_t v) {
-    blind[v] = is_blind(g, closed_vertex, points, depth, nodes, label, Index(v));
+    out.blind[v] = is_blind(g, closed_vertex, points, depth, out, label, Index(v));
   });
-  return node_visibility_of_blind(g, points, depth, parallel, label, std::move(blind));
+  record_neighbouring_nodes(g, points, depth, parallel, label, out);
+  return out;
+}
+
+/// node_visibility() for blind vertices already known (`blind`, per
+/// vertex: those that do not see their node): only the nodes and the blind
+/// vertices' neighbouring nodes are tested.
+inline Node_visibility node_visibility_of_blind(const Surface_graph& g, const std::vector<double>& points,
+                                                const Interior_depth& depth, bool parallel,
+                                                const std::vector<Index>& label, std::vector<char> blind)
+{
+  Node_visibility out = tested_nodes(g.number_of_vertices(), points, depth, parallel);
+  if(points.empty() || depth.empty()) return out;
+  out.blind = std::move(blind);
+  record_neighbouring_nodes(g, points, depth, parallel, label, out);
+  return out;
 }
 
 /// Brings `vis`, made by node_visibility() for the same labels, up to date
