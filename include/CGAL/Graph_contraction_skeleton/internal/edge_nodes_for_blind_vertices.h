@@ -71,6 +71,9 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     }
   }
   const std::size_t ns = ne * std::size_t(slots);
+  auto squared_distance = [](const double* p, const double* q) {
+    return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
+  };
   auto slot_point = [&](std::size_t s, double* p) {
     const auto& e = r.edges[s / std::size_t(slots)];
     const double t = double(s % std::size_t(slots) + 1) / double(slots + 1);
@@ -114,13 +117,6 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     slot_inside[s] = slot_clear[s] >= centred_depth * ((1 - t) * node_depth[e[0]] + t * node_depth[e[1]]);
   });
 
-  // What every blind vertex sees, found out as asked: for each edge of
-  // its node, in the order of node_edges, one flag per slot (2: not known).
-  std::vector<std::size_t> first_seen(n + 1, 0);
-  for(std::size_t v = 0; v < n; ++v)
-    first_seen[v + 1] =
-      first_seen[v] + (blind[v] ? (first_edge[label[v] + 1] - first_edge[label[v]]) * std::size_t(slots) : 0);
-  std::vector<char> seen(first_seen[n], 2);
   // The vertices of a set (`mark[v] == tag`) split in connected parts.
   std::vector<Index> mark(n, no_index);
   Index tag = 0;
@@ -222,7 +218,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
   std::vector<char> in_patch(n, 0);
   std::vector<Index> patch, remaining, seers;
   std::vector<std::vector<Index> > seer_parts;
-  std::vector<std::size_t> candidates;
+  std::vector<char> sees;
   constexpr std::size_t count_none = std::size_t(-1);
   for(Index v0 = 0; v0 < n; ++v0)
   {
@@ -243,72 +239,42 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     std::vector<char> forbidden(na * std::size_t(slots), 0);
     for(int attempt = 0; attempt < attempts && !remaining.empty(); ++attempt)
     {
-      // The candidate: of the untried slots of a's edges that can be
-      // nodes, the one nearest to the remaining vertices' centroid (the
-      // nearest of each edge's nearest).
+      // The slot to try: of the untried slots of a's edges that can be
+      // nodes, the one nearest to the remaining vertices' centroid.
       double c[3] = {0, 0, 0};
       for(Index v : remaining)
         for(int j = 0; j < 3; ++j) c[j] += g.point(v)[j];
       for(int j = 0; j < 3; ++j) c[j] /= double(remaining.size());
-      candidates.clear();
-      double nearest_of_all = std::numeric_limits<double>::infinity();
-      for(std::size_t j = 0; j < na; ++j)
+      std::size_t tried = count_none, s = 0;
+      double nearest = std::numeric_limits<double>::infinity();
+      for(std::size_t k = 0; k < forbidden.size(); ++k)
       {
-        double nearest = std::numeric_limits<double>::infinity();
-        std::size_t choice = count_none;
-        for(std::size_t k = j * std::size_t(slots); k < (j + 1) * std::size_t(slots); ++k)
+        const std::size_t slot =
+          std::size_t(node_edges[first_edge[a] + k / std::size_t(slots)]) * std::size_t(slots) + k % std::size_t(slots);
+        if(forbidden[k] || !slot_inside[slot]) continue;
+        double p[3];
+        slot_point(slot, p);
+        const double d = squared_distance(p, c);
+        if(d < nearest)
         {
-          const std::size_t s = std::size_t(node_edges[first_edge[a] + j]) * std::size_t(slots) + k % std::size_t(slots);
-          if(forbidden[k] || !slot_inside[s]) continue;
-          double p[3];
-          slot_point(s, p);
-          const double d = (p[0] - c[0]) * (p[0] - c[0]) + (p[1] - c[1]) * (p[1] - c[1]) + (p[2] - c[2]) * (p[2] - c[2]);
-          if(d < nearest)
-          {
-            nearest = d;
-            choice = k;
-          }
-        }
-        if(choice != count_none && (candidates.empty() || nearest < nearest_of_all))
-        {
-          candidates.assign(1, choice);
-          nearest_of_all = nearest;
+          nearest = d;
+          tried = k;
+          s = slot;
         }
       }
-      if(candidates.empty()) break;
-      // Which remaining vertices see it.
+      if(tried == count_none) break;
+      forbidden[tried] = 1;
+      // The remaining vertices that see it.
+      double p[3];
+      slot_point(s, p);
+      sees.assign(remaining.size(), 0);
       parallel_for(remaining.size(), parallel, 32, [&](std::size_t i) {
-        const Index v = remaining[i];
-        for(std::size_t k : candidates)
-        {
-          char& known = seen[first_seen[v] + k];
-          if(known != 2) continue;
-          const std::size_t s = std::size_t(node_edges[first_edge[a] + k / std::size_t(slots)]) * std::size_t(slots) +
-                                k % std::size_t(slots);
-          double p[3];
-          slot_point(s, p);
-          known = depth.sees(p, v, g.point(v), slot_clear[s]);
-        }
+        sees[i] = depth.sees(p, remaining[i], g.point(remaining[i]), slot_clear[s]);
       });
-      // Whether any does.
-      std::size_t best = count_none, best_count = 0;
-      for(std::size_t k : candidates)
-      {
-        std::size_t seers_of_k = 0;
-        for(Index v : remaining) seers_of_k += seen[first_seen[v] + k] == 1;
-        if(seers_of_k > best_count)
-        {
-          best = k;
-          best_count = seers_of_k;
-        }
-      }
-      for(std::size_t k : candidates) forbidden[k] = 1;
-      if(best == count_none) continue;
-      const std::size_t s = std::size_t(node_edges[first_edge[a] + best / std::size_t(slots)]) * std::size_t(slots) +
-                            best % std::size_t(slots);
       seers.clear();
-      for(Index v : remaining)
-        if(seen[first_seen[v] + best] == 1) seers.push_back(v);
+      for(std::size_t i = 0; i < remaining.size(); ++i)
+        if(sees[i]) seers.push_back(remaining[i]);
+      if(seers.empty()) continue;
       parts(seers, seer_parts);
       std::size_t largest = 0;
       for(std::size_t k = 1; k < seer_parts.size(); ++k)
@@ -329,8 +295,6 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
         node = Index(nn + added.size());
         slot_node[s] = node;
         added.emplace_back(s, node);
-        double p[3];
-        slot_point(s, p);
         r.xyz.insert(r.xyz.end(), p, p + 3);
         cluster_size.push_back(0);
       }
