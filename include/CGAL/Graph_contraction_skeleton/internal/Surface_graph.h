@@ -117,6 +117,36 @@ struct Surface_graph
   }
 };
 
+/// The connected parts of the subgraph induced by the vertices of `set`
+/// for which `in_set(v)` holds (it must hold for every such vertex's
+/// neighbours exactly when they are in that subset): part i is
+/// [start[i], start[i + 1]) of `order`, each part in breadth-first order
+/// from its first vertex in `set`. `visited` is per vertex, all 0 on entry
+/// and on return.
+template <class InSet>
+void connected_parts(const Surface_graph& g, const std::vector<Index>& set, const InSet& in_set,
+                     std::vector<char>& visited, std::vector<Index>& order, std::vector<Index>& start)
+{
+  order.clear();
+  start.clear();
+  for(Index s : set)
+  {
+    if(visited[s] || !in_set(s)) continue;
+    start.push_back(Index(order.size()));
+    order.push_back(s);
+    visited[s] = 1;
+    for(std::size_t h = start.back(); h < order.size(); ++h)
+      for(const Index* q = g.neighbours_begin(order[h]); q != g.neighbours_end(order[h]); ++q)
+        if(!visited[*q] && in_set(*q))
+        {
+          visited[*q] = 1;
+          order.push_back(*q);
+        }
+  }
+  start.push_back(Index(order.size()));
+  for(Index v : order) visited[v] = 0;
+}
+
 /// Number of maximal runs of neighbours of `v` for which `in_set(neighbour)`
 /// holds, where two neighbours are in one run when they are consecutive in
 /// the link (ordered lists) or adjacent in the graph (unordered lists). A

@@ -117,29 +117,12 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     slot_inside[s] = slot_clear[s] >= centred_depth * ((1 - t) * node_depth[e[0]] + t * node_depth[e[1]]);
   });
 
-  // The vertices of a set (`mark[v] == tag`) split in connected parts.
+  // Marks of a set of vertices (`mark[v] == tag`), and the scratch of
+  // connected_parts().
   std::vector<Index> mark(n, no_index);
   Index tag = 0;
-  auto parts = [&](const std::vector<Index>& set, std::vector<std::vector<Index> >& out) {
-    out.clear();
-    ++tag;
-    for(Index v : set) mark[v] = tag;
-    for(Index v : set)
-    {
-      if(mark[v] != tag) continue;
-      out.emplace_back();
-      std::vector<Index>& part = out.back();
-      mark[v] = no_index;
-      part.push_back(v);
-      for(std::size_t k = 0; k < part.size(); ++k)
-        for(const Index* q = g.neighbours_begin(part[k]); q != g.neighbours_end(part[k]); ++q)
-          if(mark[*q] == tag)
-          {
-            mark[*q] = no_index;
-            part.push_back(*q);
-          }
-    }
-  };
+  std::vector<char> visited(n, 0);
+  std::vector<Index> order, start;
   // Whether the vertices of node a's cluster outside `taken` are one
   // non-empty connected set. Every part of that rest touches the taken
   // vertices (the cluster was connected), so the rest is connected if the
@@ -217,7 +200,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
   std::vector<std::pair<std::size_t, Index> > added;  // (slot, node)
   std::vector<char> in_patch(n, 0);
   std::vector<Index> patch, remaining, seers;
-  std::vector<std::vector<Index> > seer_parts;
+  std::vector<Index> part;
   std::vector<char> sees;
   constexpr std::size_t count_none = std::size_t(-1);
   for(Index v0 = 0; v0 < n; ++v0)
@@ -275,11 +258,14 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
       for(std::size_t i = 0; i < remaining.size(); ++i)
         if(sees[i]) seers.push_back(remaining[i]);
       if(seers.empty()) continue;
-      parts(seers, seer_parts);
+      // Their largest connected part.
+      ++tag;
+      for(Index v : seers) mark[v] = tag;
+      connected_parts(g, seers, [&](Index v) { return mark[v] == tag; }, visited, order, start);
       std::size_t largest = 0;
-      for(std::size_t k = 1; k < seer_parts.size(); ++k)
-        if(seer_parts[k].size() > seer_parts[largest].size()) largest = k;
-      const std::vector<Index>& part = seer_parts[largest];
+      for(std::size_t k = 1; k + 1 < start.size(); ++k)
+        if(start[k + 1] - start[k] > start[largest + 1] - start[largest]) largest = k;
+      part.assign(order.begin() + start[largest], order.begin() + start[largest + 1]);
       if(!rest_connected(a, part)) continue;
       Index node = slot_node[s];
       if(node != no_index)

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <vector>
 
@@ -82,30 +83,15 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     }
     return least;
   };
-  // The connected patches of the vertices in `members` labelled `c`, as
-  // runs of `order` (patch i is [start[i], start[i + 1])).
-  std::vector<char> seen(n, 0);
+  std::vector<char> visited(n, 0);
   std::vector<Index> order, start;
-  auto patches = [&](const std::vector<Index>& label, Index c, const std::vector<Index>& members) {
-    order.clear();
-    start.clear();
-    for(Index s : members)
-    {
-      if(label[s] != c || seen[s]) continue;
-      start.push_back(Index(order.size()));
-      order.push_back(s);
-      seen[s] = 1;
-      for(std::size_t h = start.back(); h < order.size(); ++h)
-        for(const Index* p = g.neighbours_begin(order[h]); p != g.neighbours_end(order[h]); ++p)
-          if(label[*p] == c && !seen[*p]) { seen[*p] = 1; order.push_back(*p); }
-    }
-    start.push_back(Index(order.size()));
-    for(Index v : order) seen[v] = 0;
-  };
+  // The vertices of every node, in increasing order, kept up to date.
+  std::vector<std::vector<Index> > cluster(r.number_of_nodes());
+  for(Index v = 0; v < n; ++v) cluster[r.vertex_node[v]].push_back(v);
 
   const std::vector<std::array<Index, 2> > edges = r.edges;
   std::vector<std::array<Index, 2> > kept;
-  std::vector<Index> members, patch;
+  std::vector<Index> members, old;
   std::size_t added = 0;
   for(const auto& e : edges)
   {
@@ -139,14 +125,20 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
       keep();
       continue;
     }
-    // Its cluster.
+    // Its cluster, made in place in the map (`old` keeps the members'
+    // nodes, to undo it).
     members.clear();
-    for(Index v = 0; v < n; ++v)
-      if(r.vertex_node[v] == a || r.vertex_node[v] == b) members.push_back(v);
+    std::merge(cluster[a].begin(), cluster[a].end(), cluster[b].begin(), cluster[b].end(),
+               std::back_inserter(members));
+    std::vector<Index>& label = r.vertex_node;
+    old.clear();
+    for(Index v : members) old.push_back(label[v]);
+    auto undo = [&]() {
+      for(std::size_t i = 0; i < members.size(); ++i) label[members[i]] = old[i];
+    };
     Index nearest = no_index;
     double nearest_distance = std::numeric_limits<double>::infinity();
     const Index c = Index(r.number_of_nodes());
-    std::vector<Index> label = r.vertex_node;
     for(Index v : members)
     {
       const double dm = distance(g.point(v), m);
@@ -156,46 +148,48 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
         if(dm < nearest_distance) { nearest_distance = dm; nearest = v; }
       }
     }
-    if(nearest == no_index) { keep(); continue; }
+    if(nearest == no_index) { undo(); keep(); continue; }
     // Only the patch around the nearest vertex moves to c.
-    patch.assign(1, nearest);
-    seen[nearest] = 1;
-    for(std::size_t h = 0; h < patch.size(); ++h)
-      for(const Index* p = g.neighbours_begin(patch[h]); p != g.neighbours_end(patch[h]); ++p)
-        if(label[*p] == c && !seen[*p]) { seen[*p] = 1; patch.push_back(*p); }
-    for(Index v : members)
-      if(label[v] == c && !seen[v]) label[v] = r.vertex_node[v];
-    for(Index v : patch) seen[v] = 0;
+    auto labelled = [&](Index x) { return [&label, x](Index v) { return label[v] == x; }; };
+    connected_parts(g, std::vector<Index>(1, nearest), labelled(c), visited, order, start);
+    const std::size_t patch_size = order.size();
+    for(Index v : order) visited[v] = 1;
+    for(std::size_t i = 0; i < members.size(); ++i)
+      if(label[members[i]] == c && !visited[members[i]]) label[members[i]] = old[i];
+    for(Index v : order) visited[v] = 0;
     // What the patch cuts off a cluster (it was connected, so every such
     // piece touches the patch) goes with it: a and b keep their largest
     // piece.
     bool emptied = false;
     for(Index x : {a, b})
     {
-      patches(label, x, members);
+      connected_parts(g, members, labelled(x), visited, order, start);
       const std::size_t count = start.size() - 1;
       if(count == 0) { emptied = true; break; }
       std::size_t largest = 0;
       for(std::size_t i = 1; i < count; ++i)
         if(start[i + 1] - start[i] > start[largest + 1] - start[largest]) largest = i;
       std::size_t cut_off = order.size() - (start[largest + 1] - start[largest]);
-      if(cut_off > patch.size()) { emptied = true; break; }
+      if(cut_off > patch_size) { emptied = true; break; }
       for(std::size_t i = 0; i < count; ++i)
         if(i != largest)
           for(Index h = start[i]; h < start[i + 1]; ++h) label[order[h]] = c;
     }
-    if(emptied) { keep(); continue; }
+    if(emptied) { undo(); keep(); continue; }
     // The new cluster's vertices see its node no worse than their own.
     std::size_t seen_before = 0, seen_after = 0;
-    for(Index v : members)
-      if(label[v] == c)
+    for(std::size_t i = 0; i < members.size(); ++i)
+      if(label[members[i]] == c)
       {
-        seen_before += sees_vertex(r.point(r.vertex_node[v]), g.point(v));
-        seen_after += sees_vertex(m, g.point(v));
+        seen_before += sees_vertex(r.point(old[i]), g.point(members[i]));
+        seen_after += sees_vertex(m, g.point(members[i]));
       }
-    if(seen_after < seen_before) { keep(); continue; }
-    r.vertex_node.swap(label);
+    if(seen_after < seen_before) { undo(); keep(); continue; }
     r.xyz.insert(r.xyz.end(), m, m + 3);
+    cluster[a].clear();
+    cluster[b].clear();
+    cluster.emplace_back();
+    for(Index v : members) cluster[label[v]].push_back(v);
     kept.push_back({a, c});
     kept.push_back({b, c});
     ++added;
