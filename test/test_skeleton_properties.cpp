@@ -289,6 +289,20 @@ BOOST_AUTO_TEST_CASE(blind_vertices_get_a_node_on_an_edge)
       const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
       BOOST_TEST(r.report.nodes_added_on_edges > 0u);
       BOOST_TEST(e.reliability_own_node >= m.second);
+      // Every added node lies on the segment between its two neighbours.
+      std::size_t on_segment = 0;
+      for(auto n : CGAL::make_range(vertices(r.skeleton)))
+      {
+        if(boost::out_degree(n, r.skeleton) != 2) continue;
+        auto it = boost::adjacent_vertices(n, r.skeleton).first;
+        const auto& p = r.skeleton[*it].point;
+        const auto& q = r.skeleton[*++it].point;
+        const auto& x = r.skeleton[n].point;
+        const double length = std::sqrt(CGAL::squared_distance(p, q));
+        if(std::sqrt(CGAL::squared_distance(x, p)) + std::sqrt(CGAL::squared_distance(x, q)) <= length * (1 + 1e-9))
+          ++on_segment;
+      }
+      BOOST_TEST(on_segment >= r.report.nodes_added_on_edges);
     }
   }
 }
