@@ -4,6 +4,9 @@
 #ifndef GCS_TEST_SKELETON_CHECKS_H
 #define GCS_TEST_SKELETON_CHECKS_H
 
+#include <CGAL/AABB_face_graph_triangle_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
 #include <CGAL/Side_of_triangle_mesh.h>
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -112,6 +115,32 @@ double fraction_inside(const Mesh& mesh, const Skeleton& s)
   for(auto n : CGAL::make_range(vertices(s)))
     if(side(typename K::Point_3(s[n].point.x(), s[n].point.y(), s[n].point.z())) == CGAL::ON_BOUNDED_SIDE) ++inside;
   return boost::num_vertices(s) ? double(inside) / double(boost::num_vertices(s)) : 1.;
+}
+
+/// Number of skeleton edges that leave the closed mesh: an end not strictly
+/// inside (Side_of_triangle_mesh) or a segment that meets the surface
+/// (an AABB_tree of the mesh's triangles).
+template <class Mesh, class Skeleton>
+std::size_t edges_leaving(const Mesh& mesh, const Skeleton& s)
+{
+  using K = typename CGAL::Kernel_traits<typename boost::property_traits<
+    typename boost::property_map<Mesh, CGAL::vertex_point_t>::const_type>::value_type>::Kernel;
+  using Primitive = CGAL::AABB_face_graph_triangle_primitive<Mesh>;
+  using Tree = CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> >;
+  CGAL::Side_of_triangle_mesh<Mesh, K> side(mesh);
+  Tree tree(faces(mesh).first, faces(mesh).second, mesh);
+  const auto point = [&s](typename boost::graph_traits<Skeleton>::vertex_descriptor n) {
+    return typename K::Point_3(s[n].point.x(), s[n].point.y(), s[n].point.z());
+  };
+  std::size_t leaving = 0;
+  for(auto e : CGAL::make_range(edges(s)))
+  {
+    const typename K::Point_3 a = point(source(e, s)), b = point(target(e, s));
+    if(side(a) != CGAL::ON_BOUNDED_SIDE || side(b) != CGAL::ON_BOUNDED_SIDE ||
+       (a != b && tree.do_intersect(typename K::Segment_3(a, b))))
+      ++leaving;
+  }
+  return leaving;
 }
 
 } // namespace gcs_test

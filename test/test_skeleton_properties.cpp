@@ -236,6 +236,30 @@ BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
   BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
 }
 
+// A ladder's rung whose two ends the distance reaches together lies in one
+// piece with its two junctions, and the end of a ladder in a piece that
+// wraps its last cell; the node of such a piece had edges across the open
+// squares beside it: on loops_6, precision 0.946 and 2 of 58 edges out of
+// the shape; on loops_9, precision 0.982 and 2 of 88. split_bridging_junctions() now
+// splits those pieces where that leaves fewer edges outside, and
+// place_junctions_in_sight() tries the T's centre (the point of a rail's
+// segment nearest the rung's node, climbed).
+BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
+{
+  for(const char* name : {"loops_6", "loops_9"})
+  {
+    gcs_test::Shape s = catalogue_shape(name);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST(gcs_test::edges_leaving(s.mesh, r.skeleton) == 0u);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -1012,9 +1012,11 @@ private:
   /// neighbours in two groups by where they touch it (two-means of those
   /// contacts' centroids, at least two in each), each vertex to the group
   /// whose contacts are nearer along the surface within the piece. Kept if
-  /// both halves are connected and their nodes (centroids, climbed) see
-  /// each other and the neighbours they touch. Returns the number of pieces
-  /// split.
+  /// both halves are connected, every neighbour touches one half only, and
+  /// the halves' best nodes leave fewer edges out of the shape than the
+  /// piece's node did (the same holds for a band that wraps the last cell
+  /// of a ladder: the bottom rail's junction and a strip up the rung to the
+  /// top one). Returns the number of pieces split.
   std::size_t split_bridging_junctions(const Refined_skeleton& out)
   {
     const std::size_t n = g_.number_of_vertices();
@@ -1028,10 +1030,9 @@ private:
     {
       const std::size_t deg = degree(c);
       if(deg < 4) continue;
-      bool leaves = false;
-      for(const Index* q = adj_begin(c); q != adj_end(c) && !leaves; ++q)
-        leaves = !segment_inside(out.point(c), out.point(*q));
-      if(!leaves) continue;
+      int leaving = 0;
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) leaving += !segment_inside(out.point(c), out.point(*q));
+      if(leaving == 0) continue;
       // Where each neighbour touches c: the centroid of c's vertices next to it.
       std::vector<double> contact(3 * deg, 0.), weight(deg, 0.);
       auto slot = [&](Index b) { return Index(std::find(adj_begin(c), adj_end(c), b) - adj_begin(c)); };
@@ -1101,8 +1102,16 @@ private:
           if(d < dist[*p]) { dist[*p] = d; group[*p] = group[top.second]; heap.push(Item(d, *p)); }
         }
       }
-      // Both halves connected.
+      // Every neighbour touching one half only (else the split makes a cycle
+      // through it), and both halves connected.
       bool connected = true;
+      for(Index v : members[c])
+        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v) && connected; ++p)
+          if(label_[*p] != c)
+          {
+            const Index i = slot(label_[*p]);
+            connected = i >= deg || side[i] == group[v];
+          }
       for(char h = 0; h < 2 && connected; ++h)
       {
         std::size_t size = 0;
@@ -1118,23 +1127,44 @@ private:
         connected = queue.size() == size;
       }
       if(!connected) continue;
-      // Kept only if the halves' nodes (their centroids, climbed) see each
-      // other and the neighbours they touch.
-      double half[2][3] = {{0, 0, 0}, {0, 0, 0}}, size[2] = {0, 0};
+      // Kept only if that leaves fewer edges out of the shape than the piece
+      // has. A half's node is its centroid, climbed, or, where that is not
+      // in sight (a half holding a junction and a stretch of rail has its
+      // centroid on the rail, away from the junction), one of the points
+      // place_junctions_in_sight() may give it (sight_candidates() of the
+      // nodes it must see).
+      double centre[2][3] = {{0, 0, 0}, {0, 0, 0}}, size[2] = {0, 0};
       for(Index v : members[c])
       {
-        for(int j = 0; j < 3; ++j) half[int(group[v])][j] += g_.point(v)[j];
+        for(int j = 0; j < 3; ++j) centre[int(group[v])][j] += g_.point(v)[j];
         size[int(group[v])] += 1;
       }
-      bool clear = true;
-      for(int h = 0; h < 2 && clear; ++h)
+      std::vector<std::array<double, 3> > candidates[2];
+      for(int h = 0; h < 2; ++h)
       {
-        for(int j = 0; j < 3; ++j) half[h][j] /= size[h];
-        clear = climb_to_medial_point(half[h]);
+        for(int j = 0; j < 3; ++j) centre[h][j] /= size[h];
+        std::array<double, 3> x = {centre[h][0], centre[h][1], centre[h][2]};
+        if(climb_to_medial_point(x.data())) { candidates[h].push_back(x); for(int j = 0; j < 3; ++j) centre[h][j] = x[j]; }
       }
-      clear = clear && segment_inside(half[0], half[1]);
-      for(std::size_t i = 0; i < deg && clear; ++i) clear = segment_inside(half[side[i]], out.point(adj_begin(c)[i]));
-      if(!clear) continue;
+      std::vector<const double*> sights;
+      for(int h = 0; h < 2; ++h)
+      {
+        sights.assign(1, centre[1 - h]);
+        for(std::size_t i = 0; i < deg; ++i)
+          if(side[i] == h) sights.push_back(out.point(adj_begin(c)[i]));
+        sight_candidates(sights, centre[h], candidates[h]);
+      }
+      // The edges that leave the shape, from the halves' nodes `a` and `b`.
+      const auto out_of_sight = [&](const double* a, const double* b) {
+        if(!inside(a) || !inside(b)) return std::numeric_limits<int>::max();
+        int k = !segment_inside(a, b);
+        for(std::size_t i = 0; i < deg; ++i) k += !segment_inside(side[i] == 0 ? a : b, out.point(adj_begin(c)[i]));
+        return k;
+      };
+      int best = std::numeric_limits<int>::max();
+      for(const auto& a : candidates[0])
+        for(const auto& b : candidates[1]) best = std::min(best, out_of_sight(a.data(), b.data()));
+      if(best >= leaving) continue;
       const Index id = Index(k_ + added);
       for(Index v : members[c])
         if(group[v] == 1) label_[v] = id;
@@ -1148,10 +1178,10 @@ private:
 
   /// A junction's climb can stop anywhere along a flat ridge (one of its
   /// arms' axes), from where some of its edges leave the shape. Such a
-  /// junction's node moves to the point nearest to its neighbours' nodes
-  /// (their geometric median, by Weiszfeld's iteration) or to its piece's
-  /// centroid climbed, the deeper of those that are inside and see all its
-  /// neighbours' nodes; it stays if neither does.
+  /// junction's node moves to the deepest of these points that is inside
+  /// and sees all its neighbours' nodes: its piece's centroid, climbed, and
+  /// sight_candidates() of the neighbours' nodes, as they are and climbed;
+  /// it stays if none does.
   void place_junctions_in_sight(Refined_skeleton& out) const
   {
     const std::size_t n = g_.number_of_vertices();
@@ -1171,35 +1201,82 @@ private:
         return k;
       };
       if(seen(out.point(c)) == int(degree(c))) continue;
-      double candidate[2][3];
-      // The geometric median of the neighbours' nodes.
-      double* x = candidate[0];
-      for(int j = 0; j < 3; ++j) x[j] = out.point(c)[j];
-      for(int it = 0; it < 32; ++it)
+      std::vector<const double*> neighbours;
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) neighbours.push_back(out.point(*q));
+      const std::size_t deg = neighbours.size();
+      // Candidates: the piece's centroid, climbed, and sight_candidates().
+      std::vector<std::array<double, 3> > candidates(1);
+      for(int j = 0; j < 3; ++j) candidates[0][j] = centroid[3 * c + j] / std::max(1., count[c]);
+      climb_to_medial_point(candidates[0].data());
+      sight_candidates(neighbours, out.point(c), candidates);
+      // Each also climbed: from a point in sight on an arm's side, the
+      // climb can reach the junction's centre and still see them all.
+      for(std::size_t i = 1, end = candidates.size(); i < end; ++i)
       {
-        double sum[3] = {0, 0, 0}, w = 0;
-        for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-        {
-          const double d = std::max(length_between(x, out.point(*q)), 1e-3 * mean_edge_);
-          for(int j = 0; j < 3; ++j) sum[j] += out.point(*q)[j] / d;
-          w += 1 / d;
-        }
-        for(int j = 0; j < 3; ++j) x[j] = sum[j] / w;
+        std::array<double, 3> x = candidates[i];
+        if(inside(x.data()) && climb_to_medial_point(x.data())) candidates.push_back(x);
       }
-      for(int j = 0; j < 3; ++j) candidate[1][j] = centroid[3 * c + j] / std::max(1., count[c]);
-      climb_to_medial_point(candidate[1]);
       double best_depth = -1;
       const double* best = nullptr;
-      for(const double* y : {candidate[0], candidate[1]})
+      for(const auto& y : candidates)
       {
-        if(!inside(y) || seen(y) < int(degree(c))) continue;
-        const double d = depth(y);
-        if(d > best_depth) { best = y; best_depth = d; }
+        if(!inside(y.data()) || seen(y.data()) < int(deg)) continue;
+        const double d = depth(y.data());
+        if(d > best_depth) { best = y.data(); best_depth = d; }
       }
       if(best != nullptr)
         for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = best[j];
     }
     out.xyz.swap(placed);
+  }
+
+  /// Where a junction's node can go to see the nodes `sights`: their
+  /// geometric median (started from `start`) and, where an arm meets a
+  /// tube at right angles (a ladder's T, whose median lies in the hollow
+  /// of the corner), the point of each segment between two of them nearest
+  /// to the others' centroid. Appended to `out`.
+  void sight_candidates(const std::vector<const double*>& sights, const double* start,
+                        std::vector<std::array<double, 3> >& out) const
+  {
+    const std::size_t d = sights.size();
+    std::array<double, 3> x = {start[0], start[1], start[2]};
+    geometric_median(sights, x.data());
+    out.push_back(x);
+    for(std::size_t a = 0; a < d; ++a)
+      for(std::size_t b = a + 1; b < d; ++b)
+      {
+        double others[3] = {0, 0, 0}, ab[3], t = 0, ab2 = 0;
+        for(std::size_t i = 0; i < d; ++i)
+          if(i != a && i != b)
+            for(int j = 0; j < 3; ++j) others[j] += sights[i][j] / double(d - 2);
+        if(d == 2) for(int j = 0; j < 3; ++j) others[j] = start[j];
+        for(int j = 0; j < 3; ++j)
+        {
+          ab[j] = sights[b][j] - sights[a][j];
+          t += (others[j] - sights[a][j]) * ab[j];
+          ab2 += ab[j] * ab[j];
+        }
+        t = ab2 > 0 ? std::min(1., std::max(0., t / ab2)) : 0.;
+        for(int j = 0; j < 3; ++j) x[j] = sights[a][j] + t * ab[j];
+        out.push_back(x);
+      }
+  }
+
+  /// The point nearest to `points` in the sum of distances (Weiszfeld's
+  /// iteration, 32 steps from `x`), into `x`.
+  void geometric_median(const std::vector<const double*>& points, double x[3]) const
+  {
+    for(int it = 0; it < 32; ++it)
+    {
+      double sum[3] = {0, 0, 0}, w = 0;
+      for(const double* p : points)
+      {
+        const double d = std::max(length_between(x, p), 1e-3 * mean_edge_);
+        for(int j = 0; j < 3; ++j) sum[j] += p[j] / d;
+        w += 1 / d;
+      }
+      for(int j = 0; j < 3; ++j) x[j] = sum[j] / w;
+    }
   }
 
   /// Whether the segment from `a` to `b` stays inside the shape.
