@@ -240,13 +240,14 @@ BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
 // piece with its two junctions, and the end of a ladder in a piece that
 // wraps its last cell; the node of such a piece had edges across the open
 // squares beside it: on loops_6, precision 0.946 and 2 of 58 edges out of
-// the shape; on loops_9, precision 0.982 and 2 of 88. split_bridging_junctions() now
-// splits those pieces where that leaves fewer edges outside, and
+// the shape; on loops_9, precision 0.982 and 2 of 88; on loops_10, 0.941
+// and 5 of 97. split_bridging_junctions() now splits those pieces (in up to
+// three rounds) where that leaves fewer edges outside, and
 // place_junctions_in_sight() tries the T's centre (the point of a rail's
 // segment nearest the rung's node, climbed).
 BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
 {
-  for(const char* name : {"loops_6", "loops_9"})
+  for(const char* name : {"loops_6", "loops_9", "loops_10"})
   {
     gcs_test::Shape s = catalogue_shape(name);
     const Result r = check_closed_shape(s.name, s.mesh, s.genus);

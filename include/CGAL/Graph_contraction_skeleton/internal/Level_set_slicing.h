@@ -190,7 +190,9 @@ public:
       out = skeleton();
       place_nodes(out);
     }
-    if(split_bridging_junctions(out))
+    // A half can still bridge (a piece holding a rung and a stretch of
+    // rail on each side): a few rounds.
+    for(int round = 0; round < 3 && split_bridging_junctions(out); ++round)
     {
       out = skeleton();
       place_nodes(out);
