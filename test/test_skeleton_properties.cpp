@@ -448,14 +448,17 @@ BOOST_AUTO_TEST_CASE(time_breakdown_adds_up)
 
 // Scaled by 1000 and rotated: the same skeleton, transformed. The result is
 // compared as a partition of the vertices (node counts, edges, vertex sets)
-// and by node positions after undoing the transformation.
+// and by node positions after undoing the transformation. Two of CGAL's
+// meshes and a generated ladder (junctions placed by the slicing's searches
+// for points in sight, splits of bridging pieces).
 BOOST_AUTO_TEST_CASE(scale_and_rotation_invariance)
 {
-  for(const char* name : {"elephant.off", "knot1.off"})
+  for(const char* name : {"elephant.off", "knot1.off", "loops_3"})
   {
     BOOST_TEST_CONTEXT(name)
     {
-      Mesh a = read_cgal_mesh(name);
+      const bool generated = std::string(name).find('.') == std::string::npos;
+      Mesh a = generated ? ground_truth::catalogue_shape(name).mesh : read_cgal_mesh(name);
       Mesh b = a;
       const double c = std::cos(0.7), s = std::sin(0.7);  // rotation about (1,1,1)/sqrt(3), then scale
       const double ux = 1 / std::sqrt(3.);
