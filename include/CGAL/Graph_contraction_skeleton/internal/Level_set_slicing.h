@@ -1156,16 +1156,23 @@ private:
           if(side[i] == h) sights.push_back(out.point(adj_begin(c)[i]));
         sight_candidates(sights, centre[h], candidates[h]);
       }
-      // The edges that leave the shape, from the halves' nodes `a` and `b`.
-      const auto out_of_sight = [&](const double* a, const double* b) {
-        if(!inside(a) || !inside(b)) return std::numeric_limits<int>::max();
-        int k = !segment_inside(a, b);
-        for(std::size_t i = 0; i < deg; ++i) k += !segment_inside(side[i] == 0 ? a : b, out.point(adj_begin(c)[i]));
-        return k;
-      };
+      // The edges that leave the shape: per candidate, those to the
+      // neighbours its half touches; per pair, plus the one between them.
+      std::vector<int> unseen[2];
+      for(int h = 0; h < 2; ++h)
+        for(const auto& x : candidates[h])
+        {
+          int k = 0;
+          for(std::size_t i = 0; i < deg; ++i)
+            if(side[i] == h) k += !segment_inside(x.data(), out.point(adj_begin(c)[i]));
+          unseen[h].push_back(inside(x.data()) ? k : -1);
+        }
       int best = std::numeric_limits<int>::max();
-      for(const auto& a : candidates[0])
-        for(const auto& b : candidates[1]) best = std::min(best, out_of_sight(a.data(), b.data()));
+      for(std::size_t a = 0; a < candidates[0].size(); ++a)
+        for(std::size_t b = 0; b < candidates[1].size(); ++b)
+          if(unseen[0][a] >= 0 && unseen[1][b] >= 0 && unseen[0][a] + unseen[1][b] < best)
+            best = std::min(best, unseen[0][a] + unseen[1][b] +
+                                    !segment_inside(candidates[0][a].data(), candidates[1][b].data()));
       if(best >= leaving) continue;
       const Index id = Index(k_ + added);
       for(Index v : members[c])
@@ -1236,7 +1243,8 @@ private:
   /// geometric median (started from `start`) and, where an arm meets a
   /// tube at right angles (a ladder's T, whose median lies in the hollow
   /// of the corner), the point of each segment between two of them nearest
-  /// to the others' centroid. Appended to `out`.
+  /// to the others' centroid (to `start`, when there are only two).
+  /// Appended to `out`.
   void sight_candidates(const std::vector<const double*>& sights, const double* start,
                         std::vector<std::array<double, 3> >& out) const
   {
