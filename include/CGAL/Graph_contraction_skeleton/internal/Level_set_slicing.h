@@ -1076,9 +1076,12 @@ private:
       }
       const int on_one = int(std::count(side.begin(), side.end(), 1));
       if(on_one < 2 || int(deg) - on_one < 2) continue;
-      // Nearest group along the surface, within c.
+      // Nearest group along the surface, within c. A vertex next to
+      // neighbours of both groups would leave a neighbour touching both
+      // halves (the split would make a cycle through it): no split.
       typedef std::pair<double, Index> Item;
       std::priority_queue<Item, std::vector<Item>, std::greater<Item> > heap;
+      bool touches_both = false;
       for(Index v : members[c])
       {
         dist[v] = std::numeric_limits<double>::infinity();
@@ -1087,11 +1090,13 @@ private:
           {
             const Index i = slot(label_[*p]);
             if(i >= deg) continue;
+            touches_both = touches_both || (dist[v] == 0 && group[v] != char(side[i]));
             dist[v] = 0;
             group[v] = char(side[i]);
           }
         if(dist[v] == 0) heap.push(Item(0., v));
       }
+      if(touches_both) continue;
       while(!heap.empty())
       {
         const Item top = heap.top();
@@ -1104,16 +1109,8 @@ private:
           if(d < dist[*p]) { dist[*p] = d; group[*p] = group[top.second]; heap.push(Item(d, *p)); }
         }
       }
-      // Every neighbour touching one half only (else the split makes a cycle
-      // through it), and both halves connected.
+      // Both halves connected.
       bool connected = true;
-      for(Index v : members[c])
-        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v) && connected; ++p)
-          if(label_[*p] != c)
-          {
-            const Index i = slot(label_[*p]);
-            connected = i >= deg || side[i] == group[v];
-          }
       for(char h = 0; h < 2 && connected; ++h)
       {
         std::size_t size = 0;
