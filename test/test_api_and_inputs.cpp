@@ -22,10 +22,12 @@
 
 #include <boost/property_map/property_map.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <map>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -940,6 +942,115 @@ BOOST_AUTO_TEST_CASE(mcf_and_our_skeletons)
   BOOST_TEST(ep.topology_matches);
   BOOST_TEST(ep.fraction_vertices_mapped == 1.);
   BOOST_TEST(std::isnan(ep.fraction_nodes_inside));  // not every component is closed
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The fast topology test of a union of two clusters (union_is_simple(), from
+// the clusters' summaries, used by graph contraction's merges of blocked
+// triangles) against the test that walks the whole region
+// (region_is_simple()), on random clusterings of a torus, of a genus-2 shape
+// and of a torus with holes; and the summaries kept up to date by merges
+// against summaries made afresh.
+BOOST_AUTO_TEST_SUITE(topology_certificate)
+
+BOOST_AUTO_TEST_CASE(union_test_agrees_with_region_test)
+{
+  using gcs::internal::Index;
+  using gcs::internal::no_index;
+  Mesh holed = gcs_test::torus().mesh;
+  std::vector<Mesh::Face_index> doomed;
+  for(auto f : holed.faces())
+    if(std::size_t(f) % 97 == 0) doomed.push_back(f);
+  for(auto f : doomed) CGAL::Euler::remove_face(halfedge(f, holed), holed);
+  holed.collect_garbage();
+  const std::vector<Mesh> meshes = {gcs_test::torus().mesh, gcs_test::loops(2).mesh, holed};
+  std::size_t passed = 0, failed = 0, on_border = 0;
+  for(const Mesh& m : meshes)
+  {
+    std::vector<double> xyz;
+    for(auto v : m.vertices())
+      for(int k = 0; k < 3; ++k) xyz.push_back(m.point(v)[k]);
+    std::vector<std::vector<Index> > polygons;
+    for(auto f : m.faces())
+    {
+      polygons.emplace_back();
+      for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) polygons.back().push_back(Index(v));
+    }
+    gcs::internal::Surface_graph g;
+    gcs::internal::Input_topology topo;
+    gcs::internal::surface_graph_from_polygons(xyz, polygons, g, topo);
+    gcs::internal::renumber_vertices(g, topo, gcs::internal::breadth_first_numbering(g));
+    for(unsigned seed = 0; seed < 6; ++seed)
+    {
+      CGAL::Random rng(seed);
+      std::vector<Index> seeds;
+      const std::size_t count = std::size_t(8) << (seed % 3);  // 8, 16 or 32 clusters
+      while(seeds.size() < count)
+      {
+        const Index v = Index(rng.get_int(0, int(g.number_of_vertices())));
+        if(std::find(seeds.begin(), seeds.end(), v) == seeds.end()) seeds.push_back(v);
+      }
+      gcs::internal::Lloyd_clustering clustering(g);
+      clustering.grow_from_seeds(seeds);
+      std::vector<Index> label = clustering.labels();
+      const std::size_t k = clustering.number_of_clusters();
+      std::vector<std::vector<Index> > members(k);
+      for(Index v = 0; v < label.size(); ++v) members[label[v]].push_back(v);
+      gcs::internal::Cluster_summaries summaries(g, label, k);
+      std::vector<Index> scratch(g.edge_ends.size(), no_index);
+      std::set<std::pair<Index, Index> > pairs;
+      for(const auto& e : g.edge_ends)
+        if(label[e[0]] != label[e[1]])
+          pairs.insert({std::min(label[e[0]], label[e[1]]), std::max(label[e[0]], label[e[1]])});
+      for(const auto& p : pairs)
+      {
+        const Index x = p.first, y = p.second;
+        if(members[x].empty() || members[y].empty()) continue;  // merged away below
+        std::vector<Index> region = members[x];
+        region.insert(region.end(), members[y].begin(), members[y].end());
+        long merged_chi = 0;
+        const bool fast = gcs::internal::union_is_simple(g, label, x, y, summaries, scratch, merged_chi);
+        const bool slow = gcs::internal::region_is_simple(g, label, x, y, region, scratch);
+        BOOST_TEST(fast == slow);
+        // The union's Euler characteristic, counted afresh.
+        long chi = long(region.size());
+        for(Index v : region)
+          for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
+            if((label[*q] == x || label[*q] == y) && v < *q) --chi;
+        for(const auto& f : g.triangles)
+          if(std::all_of(f.begin(), f.end(), [&](Index u) { return label[u] == x || label[u] == y; })) ++chi;
+        BOOST_TEST(merged_chi == chi);
+        if(summaries.on_border[x] || summaries.on_border[y]) ++on_border;
+        else if(fast) ++passed;
+        else ++failed;
+        // Merge one pair in three that passes, as contraction does, and
+        // keep the summaries up to date.
+        if(fast && (x + y) % 3 == 0)
+        {
+          for(Index v : members[y]) label[v] = x;
+          members[x].insert(members[x].end(), members[y].begin(), members[y].end());
+          members[y].clear();
+          summaries.merge(g, label, x, y, merged_chi);
+        }
+      }
+      const gcs::internal::Cluster_summaries fresh(g, label, k);
+      for(Index c = 0; c < k; ++c)
+      {
+        if(members[c].empty()) continue;
+        BOOST_TEST(summaries.chi[c] == fresh.chi[c]);
+        BOOST_TEST(summaries.on_border[c] == fresh.on_border[c]);
+        std::vector<Index> kept = summaries.boundary[c];
+        std::sort(kept.begin(), kept.end());
+        BOOST_TEST(kept == fresh.boundary[c]);
+      }
+    }
+  }
+  // Both outcomes were met away from borders, and the border rule too.
+  BOOST_TEST(passed > 0);
+  BOOST_TEST(failed > 0);
+  BOOST_TEST(on_border > 0);
+  BOOST_TEST_MESSAGE("union tests: " << passed << " simple, " << failed << " not, " << on_border << " on a border");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

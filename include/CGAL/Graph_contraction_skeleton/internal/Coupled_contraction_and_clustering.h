@@ -599,6 +599,7 @@ private:
   {
     std::vector<Index> label;
     std::vector<std::vector<Index> > members;
+    std::unique_ptr<Cluster_summaries> summaries;
     std::vector<Index> scratch;
     std::size_t merges = 0;
     for(const auto& t : G_.inessential)
@@ -610,6 +611,7 @@ private:
         label = merged_labels(group);
         members.assign(k, std::vector<Index>());
         for(Index v = 0; v < label.size(); ++v) members[label[v]].push_back(v);
+        summaries.reset(new Cluster_summaries(surface_, label, k));
         scratch.assign(surface_.edge_ends.size(), no_index);
       }
       std::array<std::array<Index, 2>, 3> pairs = {{{t[0], t[1]}, {t[1], t[2]}, {t[0], t[2]}}};
@@ -620,12 +622,12 @@ private:
       {
         const Index x = group[pr[0]], y = group[pr[1]];
         if(x == y) break;
-        std::vector<Index> region = members[x];
-        region.insert(region.end(), members[y].begin(), members[y].end());
-        if(!region_is_simple(surface_, label, x, y, region, scratch)) continue;
+        long merged_chi = 0;
+        if(!union_is_simple(surface_, label, x, y, *summaries, scratch, merged_chi)) continue;
         for(Index v : members[y]) label[v] = x;
-        members[x].swap(region);
+        members[x].insert(members[x].end(), members[y].begin(), members[y].end());
         members[y].clear();
+        summaries->merge(surface_, label, x, y, merged_chi);
         for(Index& gc : group) if(gc == y) gc = x;
         ++merges;
         break;

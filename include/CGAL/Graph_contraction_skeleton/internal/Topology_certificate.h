@@ -9,9 +9,10 @@
 //
 // So the skeleton has exactly g cycles iff every cluster region has genus 0
 // and every two adjacent clusters share one circle. This file computes both
-// (region_topology, for any clustering, and region_is_simple, for one
-// region), which also serve as the test that keeps graph contraction from
-// changing the topology; and the splits that repair a violation.
+// (region_topology, for any clustering; region_is_simple, for one region;
+// union_is_simple, the same for two clusters from their summaries), which
+// also serve as the test that keeps graph contraction from changing the
+// topology; and the splits that repair a violation.
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_TOPOLOGY_CERTIFICATE_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_TOPOLOGY_CERTIFICATE_H
@@ -203,6 +204,134 @@ inline bool region_is_simple(const Surface_graph& g, const std::vector<Index>& l
     }
   }
   for(Index e : cut) scratch[e] = no_index;
+  if((2 - chi - loops) / 2 != 0) return false;
+  std::sort(stretch_owner.begin(), stretch_owner.end());
+  return std::adjacent_find(stretch_owner.begin(), stretch_owner.end()) == stretch_owner.end();
+}
+
+/// What union_is_simple() needs to know of every cluster of a labelling:
+/// the Euler characteristic of its induced subcomplex (its vertices, minus
+/// the edges and plus the faces whose ends are all in it), whether it has a
+/// vertex on a mesh border, and its boundary vertices (those with a
+/// neighbour in another cluster).
+struct Cluster_summaries
+{
+  std::vector<long> chi;
+  std::vector<char> on_border;
+  std::vector<std::vector<Index> > boundary;
+
+  Cluster_summaries(const Surface_graph& g, const std::vector<Index>& label, std::size_t k)
+    : chi(k, 0), on_border(k, 0), boundary(k)
+  {
+    const std::size_t n = g.number_of_vertices();
+    std::vector<char> is_boundary(n, 0);
+    for(Index v = 0; v < n; ++v)
+    {
+      ++chi[label[v]];
+      if(g.link[v] != Link_kind::cycle) on_border[label[v]] = 1;
+    }
+    for(const auto& e : g.edge_ends)
+    {
+      const Index a = label[e[0]], b = label[e[1]];
+      if(a == b) --chi[a];
+      else is_boundary[e[0]] = is_boundary[e[1]] = 1;
+    }
+    for(const auto& f : g.triangles)
+      if(label[f[0]] == label[f[1]] && label[f[1]] == label[f[2]]) ++chi[label[f[0]]];
+    for(Index v = 0; v < n; ++v)
+      if(is_boundary[v]) boundary[label[v]].push_back(v);
+  }
+
+  /// Records that cluster b has joined cluster a (`label` already says so),
+  /// their union having Euler characteristic `merged_chi`.
+  void merge(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b, long merged_chi)
+  {
+    std::vector<Index> kept;
+    for(Index c : {a, b})
+      for(Index v : boundary[c])
+        for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+          if(label[*p] != a)
+          {
+            kept.push_back(v);
+            break;
+          }
+    boundary[a].swap(kept);
+    boundary[b].clear();
+    chi[a] = merged_chi;
+    chi[b] = 0;
+    on_border[a] = on_border[a] || on_border[b];
+    on_border[b] = 0;
+  }
+};
+
+/// region_is_simple() for the union R of two distinct clusters `a` and `b`,
+/// from their summaries, in time proportional to their boundaries: R's
+/// Euler characteristic is theirs, minus the edges and plus the faces that
+/// join them (`merged_chi`, set in every case), and every cut edge of R and
+/// every face across its boundary has a corner on a's or b's boundary.
+inline bool union_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
+                            const Cluster_summaries& summaries, std::vector<Index>& scratch, long& merged_chi)
+{
+  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
+  long chi = summaries.chi[a] + summaries.chi[b];
+  std::vector<Index> cut;  // R's cut edges, scratch[e] = local index
+  for(Index c : {a, b})
+    for(Index v : summaries.boundary[c])
+      for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
+      {
+        const Index w = g.neighbours[i], e = g.neighbour_edge[i];
+        if(in(w)) { if(c == a && label[w] == b) --chi; }  // an edge joining a and b, counted from a
+        else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
+      }
+  Union_find boundary(cut.size()), contact(cut.size());
+  for(Index c : {a, b})
+    for(Index v : summaries.boundary[c])
+      for(Index j = g.triangle_begin[v]; j < g.triangle_begin[v + 1]; ++j)
+      {
+        const Index t = g.vertex_triangles[j];
+        const auto& f = g.triangles[t];
+        const auto& fe = g.triangle_edges[t];
+        // Visit each face once, from its first corner in R (on a boundary:
+        // the face has corners outside R, or in both clusters).
+        int first = 0;
+        while(!in(f[first])) ++first;
+        if(f[first] != v) continue;
+        const bool r[3] = {in(f[0]), in(f[1]), in(f[2])};
+        const int inside = int(r[0]) + int(r[1]) + int(r[2]);
+        if(inside == 3)
+        {
+          if(label[f[0]] != label[f[1]] || label[f[1]] != label[f[2]]) ++chi;  // a face joining a and b
+          continue;
+        }
+        if(inside == 2)
+        {
+          const int o = !r[0] ? 0 : (!r[1] ? 1 : 2);
+          const Index e1 = scratch[fe[o]], e2 = scratch[fe[(o + 2) % 3]];
+          boundary.unite(e1, e2);
+          contact.unite(e1, e2);
+        }
+        else
+        {
+          const int k = r[0] ? 0 : (r[1] ? 1 : 2);
+          const Index e1 = scratch[fe[k]], e2 = scratch[fe[(k + 2) % 3]];
+          boundary.unite(e1, e2);
+          if(label[f[(k + 1) % 3]] == label[f[(k + 2) % 3]]) contact.unite(e1, e2);
+        }
+      }
+  merged_chi = chi;
+  long loops = 0;
+  std::vector<Index> stretch_owner;
+  for(Index i = 0; i < cut.size(); ++i)
+  {
+    if(boundary.find(i) == i) ++loops;
+    if(contact.find(i) == i)
+    {
+      const auto& e = g.edge_ends[cut[i]];
+      stretch_owner.push_back(in(e[0]) ? label[e[1]] : label[e[0]]);
+    }
+  }
+  for(Index e : cut) scratch[e] = no_index;
+  if(summaries.on_border[a] || summaries.on_border[b]) return true;
   if((2 - chi - loops) / 2 != 0) return false;
   std::sort(stretch_owner.begin(), stretch_owner.end());
   return std::adjacent_find(stretch_owner.begin(), stretch_owner.end()) == stretch_owner.end();
