@@ -67,11 +67,22 @@ public:
   /// Triangles of zero area are left out of the tree.
   Interior_depth(const Surface_graph& g, const std::vector<char>& flip)
   {
-    std::vector<std::array<Index, 3> > ids;
-    for(std::size_t t = 0; t < g.triangles.size(); ++t)
+    const std::size_t m = g.triangles.size();
+    // Per kept triangle: its corners, and g's edge from corner k to k + 1.
+    std::vector<std::array<Index, 3> > ids, edges;
+    ids.reserve(m);
+    edges.reserve(m);
+    triangles_.reserve(m);
+    normals_.reserve(3 * m);
+    for(std::size_t t = 0; t < m; ++t)
     {
       std::array<Index, 3> f = g.triangles[t];
-      if(!flip.empty() && flip[t]) std::swap(f[1], f[2]);
+      std::array<Index, 3> e = g.triangle_edges[t];
+      if(!flip.empty() && flip[t])
+      {
+        std::swap(f[1], f[2]);
+        e = {e[2], e[1], e[0]};  // f0 -> f2 is edge 2, f2 -> f1 edge 1, f1 -> f0 edge 0
+      }
       const double *p = g.point(f[0]), *q = g.point(f[1]), *r = g.point(f[2]);
       double n[3];
       cross(p, q, r, n);
@@ -79,9 +90,10 @@ public:
       if(!(len > 0)) continue;
       triangles_.emplace_back(Point(p[0], p[1], p[2]), Point(q[0], q[1], q[2]), Point(r[0], r[1], r[2]));
       ids.push_back(f);
+      edges.push_back(e);
       for(int k = 0; k < 3; ++k) normals_.push_back(n[k] / len);
     }
-    compute_pseudo_normals(g, ids);
+    compute_pseudo_normals(g, ids, edges);
     if(!triangles_.empty())
     {
       tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
@@ -261,7 +273,8 @@ private:
   // Angle-weighted pseudo-normals (Baerentzen and Aanaes 2005) of vertices
   // and edges: the sign of (q - p) . N at the closest point p is exact
   // whether p lies inside a triangle, on an edge or at a vertex.
-  void compute_pseudo_normals(const Surface_graph& g, const std::vector<std::array<Index, 3> >& ids)
+  void compute_pseudo_normals(const Surface_graph& g, const std::vector<std::array<Index, 3> >& ids,
+                              const std::vector<std::array<Index, 3> >& edges)
   {
     const std::size_t m = ids.size();
     vertex_normals_.assign(3 * g.number_of_vertices(), 0.);
@@ -269,9 +282,8 @@ private:
     edge_normals_.assign(9 * m, 0.);
     // The kept triangles on each edge of g: at most two, as the input has
     // no edge used twice in the same direction. Edge k of t is g's edge
-    // edge_of[3 * t + k].
+    // edges[t][k].
     std::vector<std::array<Index, 2> > on_edge(g.edge_ends.size(), {no_index, no_index});
-    std::vector<Index> edge_of(3 * m);
     for(Index t = 0; t < m; ++t)
       for(int k = 0; k < 3; ++k)
       {
@@ -284,8 +296,7 @@ private:
         const double cosine = nu > 0 && nw > 0 ? (u[0] * w[0] + u[1] * w[1] + u[2] * w[2]) / (nu * nw) : 1.;
         const double angle = std::acos(std::max(-1., std::min(1., cosine)));
         for(int j = 0; j < 3; ++j) vertex_normals_[3 * a + j] += angle * normals_[3 * t + j];
-        edge_of[3 * t + k] = g.edge(a, b);
-        auto& s = on_edge[edge_of[3 * t + k]];
+        auto& s = on_edge[edges[t][k]];
         s[s[0] == no_index ? 0 : 1] = t;
       }
     for(std::size_t v = 0; v < g.number_of_vertices(); ++v) normalize(&vertex_normals_[3 * v]);
@@ -298,7 +309,7 @@ private:
         const Index a = ids[t][k], b = ids[t][(k + 1) % 3];
         double* e = &edge_normals_[9 * t + 3 * k];
         for(int j = 0; j < 3; ++j) e[j] = normals_[3 * t + j];
-        const auto& s = on_edge[edge_of[3 * t + k]];
+        const auto& s = on_edge[edges[t][k]];
         const Index o = s[0] == t ? s[1] : s[0];
         if(o != no_index && ((ids[o][0] == b && ids[o][1] == a) || (ids[o][1] == b && ids[o][2] == a) ||
                              (ids[o][2] == b && ids[o][0] == a)))
@@ -370,6 +381,7 @@ public:
     // first-order model serves): a combinatorial rule, so that the decisions
     // do not hinge on rounding, as a threshold on how far the centroid moved
     // would.
+    leaving_vertex_ = no_index;
     const unsigned sweep = sweep_++;
     if(sweep > 2 && (sweep & (sweep - 1)) != 0) return;
     double unused = 0;
@@ -386,22 +398,32 @@ public:
       for(int m = 0; m < 3; ++m) e.c[m] = x[m];
       e.valid = true;
       e.changed = false;
+      e.term_known = false;
     });
   }
 
-  double delta(const Lloyd_clustering& c, Index v, Index a, Index b) const
+  /// Not const: it keeps the clusters' current terms and, while the
+  /// candidates of one vertex are weighed, the change of the cluster it
+  /// leaves.
+  double delta(const Lloyd_clustering& c, Index v, Index a, Index b)
   {
     double d = c.acvd_delta(v, a, b);
     if(lambda_ == 0 || depth_.empty()) return d;
     const auto& g = c.graph();
     const double w = g.weight[v];
     const double* x = g.point(v);
-    d += term_change(c, a, w, x, -1.) + term_change(c, b, w, x, +1.);
+    if(leaving_vertex_ != v)
+    {
+      leaving_change_ = term_change(c, a, w, x, -1.);
+      leaving_vertex_ = v;
+    }
+    d += leaving_change_ + term_change(c, b, w, x, +1.);
     return d;
   }
 
   void moved(const Lloyd_clustering& c, Index v, Index a, Index b)
   {
+    leaving_vertex_ = no_index;
     if(cache_.empty()) return;
     const double w = c.graph().weight[v];
     for(int m = 0; m < 3; ++m)
@@ -411,6 +433,8 @@ public:
     }
     cache_[a].changed = true;
     cache_[b].changed = true;
+    cache_[a].term_known = false;
+    cache_[b].term_known = false;
   }
 
 private:
@@ -422,6 +446,8 @@ private:
     Index hint = no_index;
     bool valid = false;
     bool changed = false;
+    bool term_known = false;  // whether `term` is the cluster's term as it is
+    double term = 0;
   };
 
   double current_depth(Index j, const double x[3]) const
@@ -440,18 +466,29 @@ private:
 
   // Change of cluster j's term when a vertex of weight w at x leaves (sign
   // -1) or joins (+1) it.
-  double term_change(const Lloyd_clustering& c, Index j, double w, const double* x, double sign) const
+  double term_change(const Lloyd_clustering& c, Index j, double w, const double* x, double sign)
   {
     const double W = c.weight(j);
     const double Wn = W + sign * w;
     const double* S = c.weighted_sum(j);
-    double cur[3], nxt[3];
-    for(int k = 0; k < 3; ++k)
+    double nxt[3];
+    for(int k = 0; k < 3; ++k) nxt[k] = (S[k] + sign * w * x[k]) / Wn;
+    return ecc(Wn, current_depth(j, nxt)) - current_term(c, j);
+  }
+
+  // Cluster j's term as it is, kept until j or its depth changes.
+  double current_term(const Lloyd_clustering& c, Index j)
+  {
+    Cache& e = cache_[j];
+    if(!e.term_known)
     {
-      cur[k] = S[k] / W;
-      nxt[k] = (S[k] + sign * w * x[k]) / Wn;
+      const double W = c.weight(j);
+      const double* S = c.weighted_sum(j);
+      const double cur[3] = {S[0] / W, S[1] / W, S[2] / W};
+      e.term = ecc(W, current_depth(j, cur));
+      e.term_known = true;
     }
-    return ecc(Wn, current_depth(j, nxt)) - ecc(W, current_depth(j, cur));
+    return e.term;
   }
 
   const Interior_depth& depth_;
@@ -464,6 +501,8 @@ private:
   bool parallel_;
   double* query_time_;
   std::vector<Cache> cache_;
+  Index leaving_vertex_ = no_index;  // delta()'s last vertex, if nothing moved since
+  double leaving_change_ = 0;        // the change of that vertex's cluster as it leaves
 };
 
 } // namespace internal
