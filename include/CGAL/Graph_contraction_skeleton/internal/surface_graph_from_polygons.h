@@ -111,7 +111,9 @@ inline void normalize_coordinates(const std::vector<double>& points, Surface_gra
 /// Builds `g` from `points` (3 per vertex) and `polygons`; fills `topo`.
 /// Throws Invalid_input on faces of fewer than three distinct vertices,
 /// indices out of range, non-manifold edges or vertices, and inconsistent
-/// orientation.
+/// orientation. The edges are not indexed: the caller renumbers the
+/// vertices (renumber_vertices(), which indexes them) or calls
+/// g.index_edges().
 inline void surface_graph_from_polygons(const std::vector<double>& points,
                                         const std::vector<std::vector<Index> >& polygons,
                                         Surface_graph& g, Input_topology& topo)
@@ -247,7 +249,6 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
       << "(CGAL::Polygon_mesh_processing::duplicate_non_manifold_vertices)";
     throw Invalid_input(s.str());
   }
-  g.index_edges();
 
   // Area weights.
   g.weight.assign(n, 0.);
@@ -273,7 +274,9 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
 
   // Components, Euler characteristic, border loops, orientation.
   Union_find uf(n);
-  for(const auto& e : g.edge_ends) uf.unite(e[0], e[1]);
+  for(Index v = 0; v < n; ++v)
+    for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+      if(*p > v) uf.unite(v, *p);
   topo.component.assign(n, 0);
   std::vector<Index> root_to_comp(n, Index(-1));
   for(Index v = 0; v < n; ++v)
@@ -292,7 +295,9 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
     ++topo.euler_characteristic[topo.component[v]];
     if(g.degree(v) == 0) ++topo.isolated_vertices;
   }
-  for(const auto& e : g.edge_ends) --topo.euler_characteristic[topo.component[e[0]]];
+  for(Index v = 0; v < n; ++v)  // each edge once, from its smaller end
+    for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+      if(*p > v) --topo.euler_characteristic[topo.component[v]];
   for(const auto& t : g.triangles) ++topo.euler_characteristic[topo.component[t[0]]];
   // Border edges: at a fan vertex, those to the first and last neighbours.
   Union_find loops(n);
