@@ -346,6 +346,7 @@ private:
     for(auto f : faces(tmesh_))
     {
       polygons.emplace_back();
+      polygons.back().reserve(degree(f, tmesh_));  // one allocation per face
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tmesh_), tmesh_))
         polygons.back().push_back(Index(get(vertex_index_, v)));
     }
