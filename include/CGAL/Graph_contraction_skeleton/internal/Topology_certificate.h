@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <array>
+#include <initializer_list>
 #include <vector>
 
 namespace CGAL {
@@ -137,78 +138,6 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
   return out;
 }
 
-/// The topology test of one region only, in time proportional to its size:
-/// whether the union R of the clusters `a` and `b` (a == b for a single
-/// cluster) has genus 0 and touches every other cluster along one stretch at
-/// most. `members` lists R's vertices. Regions on a mesh border pass.
-/// `scratch` must have one entry per edge, all no_index; it is left so.
-inline bool region_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
-                             const std::vector<Index>& members, std::vector<Index>& scratch)
-{
-  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
-  for(Index v : members)
-    if(g.link[v] != Link_kind::cycle) return true;
-  long chi = long(members.size());
-  std::vector<Index> cut;  // local cut edges, scratch[e] = local index
-  for(Index v : members)
-  {
-    for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
-    {
-      const Index w = g.neighbours[i], e = g.neighbour_edge[i];
-      if(in(w)) { if(v < w) --chi; }
-      else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
-    }
-  }
-  Union_find boundary(cut.size()), contact(cut.size());
-  for(Index v : members)
-    for(Index j = g.triangle_begin[v]; j < g.triangle_begin[v + 1]; ++j)
-    {
-      const Index t = g.vertex_triangles[j];
-      const auto& f = g.triangles[t];
-      const auto& fe = g.triangle_edges[t];
-      // Visit each face once, from its first corner in R.
-      int first = 0;
-      while(!in(f[first])) ++first;
-      if(f[first] != v) continue;
-      const bool r[3] = {in(f[0]), in(f[1]), in(f[2])};
-      const int inside = int(r[0]) + int(r[1]) + int(r[2]);
-      if(inside == 3) { ++chi; continue; }
-      if(inside == 2)
-      {
-        // The corner outside: its two edges are one stretch of R's boundary.
-        const int o = !r[0] ? 0 : (!r[1] ? 1 : 2);
-        const Index e1 = scratch[fe[o]], e2 = scratch[fe[(o + 2) % 3]];
-        boundary.unite(e1, e2);
-        contact.unite(e1, e2);  // the face has two labels: R and the outside corner's
-      }
-      else
-      {
-        // One corner in R: its two edges are consecutive on R's boundary;
-        // they touch one cluster along one stretch if the two other corners
-        // share a label.
-        const int c = r[0] ? 0 : (r[1] ? 1 : 2);
-        const Index e1 = scratch[fe[c]], e2 = scratch[fe[(c + 2) % 3]];
-        boundary.unite(e1, e2);
-        if(label[f[(c + 1) % 3]] == label[f[(c + 2) % 3]]) contact.unite(e1, e2);
-      }
-    }
-  long loops = 0;
-  std::vector<Index> stretch_owner;  // the outside cluster of each contact stretch
-  for(Index i = 0; i < cut.size(); ++i)
-  {
-    if(boundary.find(i) == i) ++loops;
-    if(contact.find(i) == i)
-    {
-      const auto& e = g.edge_ends[cut[i]];
-      stretch_owner.push_back(in(e[0]) ? label[e[1]] : label[e[0]]);
-    }
-  }
-  for(Index e : cut) scratch[e] = no_index;
-  if((2 - chi - loops) / 2 != 0) return false;
-  std::sort(stretch_owner.begin(), stretch_owner.end());
-  return std::adjacent_find(stretch_owner.begin(), stretch_owner.end()) == stretch_owner.end();
-}
-
 /// What union_is_simple() needs to know of every cluster of a labelling:
 /// the Euler characteristic of its induced subcomplex (its vertices, minus
 /// the edges and plus the faces whose ends are all in it), whether it has a
@@ -264,35 +193,29 @@ struct Cluster_summaries
   }
 };
 
-/// region_is_simple() for the union R of two distinct clusters `a` and `b`,
-/// from their summaries, in time proportional to their boundaries: R's
-/// Euler characteristic is theirs, minus the edges and plus the faces that
-/// join them (`merged_chi`, set in every case), and every cut edge of R and
-/// every face across its boundary has a corner on a's or b's boundary.
-inline bool union_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
-                            const Cluster_summaries& summaries, std::vector<Index>& scratch, long& merged_chi)
+namespace detail {
+
+/// The part of the tests below that follows R's boundary. `cut` lists R's
+/// cut edges (`scratch[e]` is the local index of each, and is reset to
+/// no_index here); `visit` lists, each once, every vertex of R that has a
+/// cut edge or a face with `counts_as_inside(f)`; such faces, all of whose
+/// corners are in R, add one to `chi` (which holds R's Euler characteristic
+/// without them, and is left with it). Whether R has genus 0 and touches
+/// every other cluster along one stretch at most; regions `on_border` pass.
+template <class In, class Counts_as_inside>
+bool boundary_is_simple(const Surface_graph& g, const std::vector<Index>& label, const In& in,
+                        std::initializer_list<const std::vector<Index>*> visit, const Counts_as_inside& counts_as_inside,
+                        const std::vector<Index>& cut, std::vector<Index>& scratch, bool on_border, long& chi)
 {
-  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
-  long chi = summaries.chi[a] + summaries.chi[b];
-  std::vector<Index> cut;  // R's cut edges, scratch[e] = local index
-  for(Index c : {a, b})
-    for(Index v : summaries.boundary[c])
-      for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
-      {
-        const Index w = g.neighbours[i], e = g.neighbour_edge[i];
-        if(in(w)) { if(c == a && label[w] == b) --chi; }  // an edge joining a and b, counted from a
-        else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
-      }
   Union_find boundary(cut.size()), contact(cut.size());
-  for(Index c : {a, b})
-    for(Index v : summaries.boundary[c])
+  for(const std::vector<Index>* vertices : visit)
+    for(Index v : *vertices)
       for(Index j = g.triangle_begin[v]; j < g.triangle_begin[v + 1]; ++j)
       {
         const Index t = g.vertex_triangles[j];
         const auto& f = g.triangles[t];
         const auto& fe = g.triangle_edges[t];
-        // Visit each face once, from its first corner in R (on a boundary:
-        // the face has corners outside R, or in both clusters).
+        // Visit each face once, from its first corner in R.
         int first = 0;
         while(!in(f[first])) ++first;
         if(f[first] != v) continue;
@@ -300,27 +223,30 @@ inline bool union_is_simple(const Surface_graph& g, const std::vector<Index>& la
         const int inside = int(r[0]) + int(r[1]) + int(r[2]);
         if(inside == 3)
         {
-          if(label[f[0]] != label[f[1]] || label[f[1]] != label[f[2]]) ++chi;  // a face joining a and b
+          if(counts_as_inside(f)) ++chi;
           continue;
         }
         if(inside == 2)
         {
+          // The corner outside: its two edges are one stretch of R's boundary.
           const int o = !r[0] ? 0 : (!r[1] ? 1 : 2);
           const Index e1 = scratch[fe[o]], e2 = scratch[fe[(o + 2) % 3]];
           boundary.unite(e1, e2);
-          contact.unite(e1, e2);
+          contact.unite(e1, e2);  // the face has two labels: R and the outside corner's
         }
         else
         {
-          const int k = r[0] ? 0 : (r[1] ? 1 : 2);
-          const Index e1 = scratch[fe[k]], e2 = scratch[fe[(k + 2) % 3]];
+          // One corner in R: its two edges are consecutive on R's boundary;
+          // they touch one cluster along one stretch if the two other corners
+          // share a label.
+          const int c = r[0] ? 0 : (r[1] ? 1 : 2);
+          const Index e1 = scratch[fe[c]], e2 = scratch[fe[(c + 2) % 3]];
           boundary.unite(e1, e2);
-          if(label[f[(k + 1) % 3]] == label[f[(k + 2) % 3]]) contact.unite(e1, e2);
+          if(label[f[(c + 1) % 3]] == label[f[(c + 2) % 3]]) contact.unite(e1, e2);
         }
       }
-  merged_chi = chi;
   long loops = 0;
-  std::vector<Index> stretch_owner;
+  std::vector<Index> stretch_owner;  // the outside cluster of each contact stretch
   for(Index i = 0; i < cut.size(); ++i)
   {
     if(boundary.find(i) == i) ++loops;
@@ -331,10 +257,65 @@ inline bool union_is_simple(const Surface_graph& g, const std::vector<Index>& la
     }
   }
   for(Index e : cut) scratch[e] = no_index;
-  if(summaries.on_border[a] || summaries.on_border[b]) return true;
+  if(on_border) return true;
   if((2 - chi - loops) / 2 != 0) return false;
   std::sort(stretch_owner.begin(), stretch_owner.end());
   return std::adjacent_find(stretch_owner.begin(), stretch_owner.end()) == stretch_owner.end();
+}
+
+} // namespace detail
+
+/// The topology test of one region only, in time proportional to its size:
+/// whether the union R of the clusters `a` and `b` (a == b for a single
+/// cluster) has genus 0 and touches every other cluster along one stretch at
+/// most. `members` lists R's vertices. Regions on a mesh border pass.
+/// `scratch` must have one entry per edge, all no_index; it is left so.
+inline bool region_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
+                             const std::vector<Index>& members, std::vector<Index>& scratch)
+{
+  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
+  for(Index v : members)
+    if(g.link[v] != Link_kind::cycle) return true;
+  long chi = long(members.size());
+  std::vector<Index> cut;  // local cut edges, scratch[e] = local index
+  for(Index v : members)
+  {
+    for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
+    {
+      const Index w = g.neighbours[i], e = g.neighbour_edge[i];
+      if(in(w)) { if(v < w) --chi; }
+      else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
+    }
+  }
+  return detail::boundary_is_simple(g, label, in, {&members}, [](const std::array<Index, 3>&) { return true; },
+                                    cut, scratch, false, chi);
+}
+
+/// region_is_simple() for the union R of two distinct clusters `a` and `b`,
+/// from their summaries, in time proportional to their boundaries: R's
+/// Euler characteristic is theirs, minus the edges and plus the faces that
+/// join them (`merged_chi`, set in every case), and every cut edge of R and
+/// every face across its boundary or joining a and b has a corner on a's or
+/// b's boundary.
+inline bool union_is_simple(const Surface_graph& g, const std::vector<Index>& label, Index a, Index b,
+                            const Cluster_summaries& summaries, std::vector<Index>& scratch, long& merged_chi)
+{
+  auto in = [&](Index v) { return label[v] == a || label[v] == b; };
+  merged_chi = summaries.chi[a] + summaries.chi[b];
+  std::vector<Index> cut;  // R's cut edges, scratch[e] = local index
+  for(Index c : {a, b})
+    for(Index v : summaries.boundary[c])
+      for(Index i = g.neighbour_begin[v]; i < g.neighbour_begin[v + 1]; ++i)
+      {
+        const Index w = g.neighbours[i], e = g.neighbour_edge[i];
+        if(in(w)) { if(c == a && label[w] == b) --merged_chi; }  // an edge joining a and b, counted from a
+        else if(scratch[e] == no_index) { scratch[e] = Index(cut.size()); cut.push_back(e); }
+      }
+  const auto joins_a_and_b = [&](const std::array<Index, 3>& f) {
+    return label[f[0]] != label[f[1]] || label[f[1]] != label[f[2]];
+  };
+  return detail::boundary_is_simple(g, label, in, {&summaries.boundary[a], &summaries.boundary[b]}, joins_a_and_b,
+                                    cut, scratch, summaries.on_border[a] || summaries.on_border[b], merged_chi);
 }
 
 /// Splits cluster `c` into the Voronoi regions (breadth-first, inside the
