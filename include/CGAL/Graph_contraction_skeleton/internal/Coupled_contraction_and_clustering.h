@@ -119,7 +119,7 @@ struct Skeletonization_report
   bool stopped_by_callback = false;
   unsigned iterations = 0;
   unsigned repairs = 0;              ///< clusters split by the topology certificate
-  unsigned retries = 0;              ///< full restarts with another random seed
+  unsigned retries = 0;              ///< full restarts: with simple moves, then also with other random seeds
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
   std::size_t vertices_remapped = 0; ///< vertices moved to a neighbouring cluster whose node they see
   std::size_t nodes_added_on_edges = 0; ///< nodes splitting an edge, for vertices that saw no node but saw the edge
@@ -180,9 +180,12 @@ public:
   /// alternate between another seed and a gentler contraction: at level
   /// attempt / 2, the part 1 - r of nodes an iteration may remove shrinks by
   /// 0.6 per level and the seed cap doubles. Retries are also careful: they
-  /// cluster the surface at every iteration.
-  void restart(unsigned seed, unsigned attempt = 0)
+  /// cluster the surface at every iteration. `compact`: surface clustering
+  /// keeps the clusters compact (Moves::compact), else it makes any simple
+  /// move.
+  void restart(unsigned seed, unsigned attempt = 0, bool compact = true)
   {
+    compact_ = compact;
     const double level = double(attempt / 2);
     ratio_ = 1. - (1. - settings_.reduction_ratio) * std::pow(0.6, level);
     seed_cap_ = settings_.initial_seed_count * std::pow(2., level);
@@ -536,7 +539,7 @@ private:
     for(Index s : seeds.seeds) pinned[s] = 1;
     Acvd_energy energy;
     energy.scale = mean_edge_ * mean_edge_;
-    groups.relax(energy, &pinned, false, 50);
+    groups.relax(energy, &pinned, Moves::connected, 50);
 
     // group[c]: the new cluster of old cluster c.
     const std::size_t old_k = clustering_.number_of_clusters();
@@ -738,7 +741,9 @@ private:
   }
 
   // Algorithm 1, line 7: Lloyd relaxation of the mesh vertices (Eq. 2),
-  // by simple moves only, so no cluster changes its topology.
+  // by simple moves only, so no cluster changes its topology, that lengthen
+  // the boundaries by one edge at most, so that clusters stay compact
+  // (Moves::compact in Lloyd_clustering.h).
   void cluster_surface()
   {
     wait_for_depth();
@@ -747,7 +752,7 @@ private:
       Scoped_stopwatch watch(clustering_time);
       Eccentric_acvd_energy energy(depth(), normal_, settings_.eccentricity_weight, 0.1,
                                    mean_weight_ * mean_edge_ * mean_edge_, settings_.parallel, &depth_time);
-      clustering_.relax(energy, nullptr, true, surface_clustering_sweeps());
+      clustering_.relax(energy, nullptr, compact_ ? Moves::compact : Moves::simple, surface_clustering_sweeps());
     }
     time_.eccentricity += depth_time;
     time_.surface_clustering += clustering_time - depth_time;
@@ -805,24 +810,32 @@ private:
 
   // The outer iterations to convergence, the certificate and its repairs,
   // with restarts from other seeds while a closed component fails it.
+  //
+  // The first attempt keeps the clusters compact (Moves::compact), which
+  // makes every sweep and topology test cheaper. Compact clusters cannot
+  // always reshape enough for the contraction to go on: where that attempt
+  // stalls or fails the certificate (CGAL's femur, an aeroplane with its
+  // windows open), the attempts after it are those of any simple move, the
+  // same seed first, then the ladder of restart().
   void iterate_and_certify(Skeletonization_report& report)
   {
-    const unsigned max_retries = 6;
+    const unsigned max_retries = 7;
     for(unsigned attempt = 0;; ++attempt)
     {
       report = Skeletonization_report();
       report.retries = attempt;
-      if(attempt > 0) restart(settings_.random_seed + 7919u * attempt, attempt);
+      const unsigned rung = attempt == 0 ? 0 : attempt - 1;  // of the ladder of simple moves
+      if(attempt > 0) restart(settings_.random_seed + 7919u * rung, rung, false);
       if(!iterate(report)) break;              // stopped by the callback
-      if(!G_.converged() && !stalled() && attempt == 0) break;  // the caller's iteration limit
+      if(!G_.converged() && !stalled() && rung == 0) break;  // the caller's iteration limit
       certify_and_repair(report);
       {
         Scoped_stopwatch watch(time_.topology_certificate);
         evaluate(report);
       }
-      bool closed_failure = false;
-      for(const auto& c : report.components) closed_failure = closed_failure || (c.closed && !c.verified);
-      if(!closed_failure || attempt == max_retries) break;
+      bool failure = compact_ && !G_.converged();
+      for(const auto& c : report.components) failure = failure || (c.closed && !c.verified);
+      if(!failure || attempt == max_retries) break;
     }
   }
 
@@ -955,6 +968,7 @@ private:
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iteration_cap_ = 100;          // of the current attempt
   bool careful_ = false;                  // of the current attempt: a retry clusters at every iteration
+  bool compact_ = true;                   // of the current attempt: see restart()
   static constexpr double min_vertices_per_cluster_for_clustering = 30;
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;

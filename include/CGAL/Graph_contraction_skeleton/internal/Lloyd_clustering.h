@@ -11,8 +11,10 @@
 //  - a cluster never becomes empty;
 //  - a cluster stays connected (the mover's neighbours in its cluster form
 //    one run of its link);
-//  - optionally, the topology of both clusters is kept (the mover's
-//    neighbours in the target cluster also form one run: a "simple" move).
+//  - optionally (Moves), the topology of both clusters is kept (the
+//    mover's neighbours in the target cluster also form one run: a
+//    "simple" move), and the clusters stay compact (a move lengthens the
+//    boundary between clusters by one edge at most).
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LLOYD_CLUSTERING_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LLOYD_CLUSTERING_H
@@ -28,6 +30,22 @@ namespace Graph_contraction_skeleton {
 namespace internal {
 
 constexpr Index no_index = std::numeric_limits<Index>::max();
+
+/// The moves Lloyd_clustering::relax() may make, beyond keeping the cluster
+/// left connected and non-empty.
+enum class Moves
+{
+  connected,  ///< no more (graph contraction, on the skeleton graph)
+  simple,     ///< keeping both clusters' topology
+  /// Simple, and the mover has at most one neighbour more in the cluster it
+  /// leaves than in the one it joins (the boundary between clusters grows by
+  /// one edge at most). Surface clustering: its eccentricity term rewards a
+  /// cluster whose centroid lies deep, and a strand winding over a body has
+  /// a deeper centroid than a patch of the same area, so without this rule
+  /// clusters smaller than the part they lie on grow into strands one or
+  /// two vertices wide (doc/quality_history.md).
+  compact
+};
 
 class Lloyd_clustering
 {
@@ -98,14 +116,15 @@ public:
     return (sa2 / W_[a] - sa2n / (W_[a] - w)) + (sb2 / W_[b] - sb2n / (W_[b] + w));
   }
 
-  /// Boundary moves until no move lowers `energy` or `max_sweeps` is reached.
-  /// `pinned[v]` forbids moving v. Returns the number of moves made.
+  /// Boundary moves of the kind `moves` until no move lowers `energy` or
+  /// `max_sweeps` is reached. `pinned[v]` forbids moving v. Returns the
+  /// number of moves made.
   ///
   /// Energy: `double delta(const Lloyd_clustering&, Index v, Index a, Index b)`,
   /// `void moved(const Lloyd_clustering&, Index v, Index a, Index b)` (after),
   /// `void begin_sweep(const Lloyd_clustering&)`, `double tolerance() const`.
   template <class Energy>
-  std::size_t relax(Energy& energy, const std::vector<char>* pinned, bool keep_topology, int max_sweeps)
+  std::size_t relax(Energy& energy, const std::vector<char>* pinned, Moves moves, int max_sweeps)
   {
     const std::size_t n = g_.number_of_vertices();
     std::vector<char> active(n, 1), next(n, 0);
@@ -115,7 +134,7 @@ public:
     {
       energy.begin_sweep(*this);
       const double tol = energy.tolerance();
-      std::size_t moves = 0;
+      std::size_t made = 0;
       for(Index v = 0; v < n; ++v)
       {
         if(!active[v]) continue;
@@ -139,7 +158,7 @@ public:
         for(std::size_t i = 0; i < nc; ++i)
         {
           const double d = energy.delta(*this, v, a, candidates[i]);
-          if(d < best_delta && admissible(v, a, candidates[i], keep_topology))
+          if(d < best_delta && admissible(v, a, candidates[i], moves))
           {
             best_delta = d;
             best = candidates[i];
@@ -148,23 +167,32 @@ public:
         if(best == no_index) continue;
         apply_move(v, a, best);
         energy.moved(*this, v, a, best);
-        ++moves;
+        ++made;
         next[v] = 1;
         for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) next[*p] = 1;
       }
-      total += moves;
-      if(moves == 0) break;
+      total += made;
+      if(made == 0) break;
       active.swap(next);
     }
     return total;
   }
 
-  /// Whether moving v from a to b keeps a connected (and, when asked, both
-  /// clusters' topology).
-  bool admissible(Index v, Index a, Index b, bool keep_topology) const
+  /// Whether moving v from a to b keeps a connected and obeys `moves`.
+  bool admissible(Index v, Index a, Index b, Moves moves) const
   {
+    if(moves == Moves::compact)
+    {
+      int in_a = 0, in_b = 0;
+      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+      {
+        in_a += label_[*p] == a;
+        in_b += label_[*p] == b;
+      }
+      if(in_a > in_b + 1) return false;
+    }
     if(count_link_runs(g_, v, [&](Index u) { return label_[u] == a; }) != 1) return false;
-    if(keep_topology && count_link_runs(g_, v, [&](Index u) { return label_[u] == b; }) != 1)
+    if(moves != Moves::connected && count_link_runs(g_, v, [&](Index u) { return label_[u] == b; }) != 1)
       return false;
     return true;
   }
