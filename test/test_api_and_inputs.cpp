@@ -199,6 +199,26 @@ BOOST_AUTO_TEST_CASE(iteration_limit_is_reported)
   BOOST_TEST(r.message.find("did not converge") != std::string::npos);
 }
 
+// Where the iterations stall in every attempt, the skeleton output is the
+// level-set slicing if it has the input's topology, checked against the
+// genus: CGAL's boeing.off (122 components with borders, holes capped) stalls;
+// its converged graph had 59 cycles, the slicing has none.
+BOOST_AUTO_TEST_CASE(stalled_iterations_fall_back_on_a_slicing_with_the_input_topology)
+{
+  Mesh m = read_cgal_mesh<Mesh>("boeing.off");
+  CGAL::Graph_contraction_skeletonization<Mesh>::Skeleton s;
+  auto r = run_and_check_mapping(m, s);
+  BOOST_TEST(!r.converged);
+  BOOST_TEST(r.message.find("level-set slicing") != std::string::npos, r.message);
+  BOOST_TEST_REQUIRE(r.components.size() == 122u);
+  for(const auto& c : r.components)
+  {
+    BOOST_TEST(c.cycle_rank == c.genus);
+    BOOST_TEST(c.nodes >= 1u);
+  }
+  BOOST_TEST(!r.topology_verified);  // borders: not certified
+}
+
 BOOST_AUTO_TEST_CASE(out_of_range_parameters_throw)
 {
   Mesh m = read_cgal_mesh<Mesh>("eight.off");

@@ -54,7 +54,9 @@ cut into bands of a distance measured in local radii, `node_spacing` wide,
 and every connected piece of a band is a node (a ring at the centre of its
 cross-section, an end at its cap's centre, a junction at the centre of its
 largest inscribed ball). The refined skeleton is kept only if it has the
-certified topology (else the converged graph is output). Last, a vertex
+certified topology (else the converged graph is output); where the
+iterations stalled in every attempt, it is kept if it has the input's
+topology (per component, one piece with genus-many cycles). Last, a vertex
 that does not see its piece's node (the segment between them leaves the
 shape) moves to a neighbouring cluster whose node it sees, where that keeps
 the clusters connected (in the output map only: without a refinement, the

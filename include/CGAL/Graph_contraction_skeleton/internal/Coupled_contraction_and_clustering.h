@@ -258,12 +258,12 @@ public:
   ///
   /// The slicing of the refinement (Level_set_slicing.h) reads nothing but
   /// the surface, so when running in parallel it is made beside the
-  /// iterations, on another thread, and used once they have converged (it
-  /// is cancelled if they end unconverged); run sequentially, it is made
-  /// after them, and only if they converged. The result is the same either
-  /// way. The time breakdown's `refinement` counts the wall time after the
-  /// iterations: waiting for the slicing, adopting it and the visible
-  /// mapping.
+  /// iterations, on another thread, and used once they have converged or
+  /// stalled in every attempt (it is cancelled if they were stopped by the
+  /// callback or the iteration limit); run sequentially, it is made after
+  /// them, in the same cases. The result is the same either way. The time
+  /// breakdown's `refinement` counts the wall time after the iterations:
+  /// waiting for the slicing, adopting it and the visible mapping.
   void run(Skeletonization_report& report)
   {
     {
@@ -271,9 +271,9 @@ public:
                               [this]() { slice_surface(); });
       iterate_and_certify(report);
       Scoped_stopwatch watch(time_.refinement);
-      // Not converged (stopped by the callback, or the iteration limit):
-      // the slicing will not be used, so it stops at its next step.
-      if(!G_.converged()) slicing_cancelled_ = true;
+      // Stopped by the callback, or the iteration limit: the slicing will
+      // not be used, so it stops at its next step.
+      if(!may_refine()) slicing_cancelled_ = true;
       slicing.wait();
       slicing_cancelled_ = false;
     }
@@ -295,13 +295,15 @@ public:
   /// Algorithm 1, line 7 (Level_set_slicing.h): once converged, the surface
   /// is sliced into rings one local radius long, each a node (slice_surface()).
   /// The slicing is kept only if it has the topology the certificate
-  /// established (per component, cycle rank = genus); else the converged
-  /// graph is output. Returns the number of refined nodes that had to be
-  /// moved inside.
+  /// established (per component, one piece, cycle rank = genus); else the
+  /// converged graph is output. Where the iterations stalled in every
+  /// attempt, the slicing is kept on the same condition, checked against
+  /// the input's genus (it is then the only skeleton with that topology).
+  /// Returns the number of refined nodes that had to be moved inside.
   std::size_t refine()
   {
     has_refined_ = false;
-    if(!G_.converged() || !(settings_.node_spacing > 0)) return 0;
+    if(!may_refine()) return 0;
     if(!sliced_) slice_surface();
     if(!slicing_has_input_topology_) return 0;
     refined_ = slicing_;
@@ -409,6 +411,14 @@ public:
     return added;
   }
 
+  /// Whether the slicing may be output: with a positive node spacing, once
+  /// the iterations have converged or stalled (not when the callback or the
+  /// iteration limit stopped them).
+  bool may_refine() const
+  {
+    return settings_.node_spacing > 0 && (G_.converged() || stalled());
+  }
+
   /// Whether a refined skeleton has, per component, one connected piece with
   /// as many independent cycles as the component has handles (borders
   /// capped).
@@ -500,15 +510,18 @@ public:
     }
     for(Index a = 0; a < k; ++a) ++report.components[node_component[a]].nodes;
     for(const auto& e : output_edges()) ++report.components[node_component[e[0]]].cycle_rank;  // edges first
+    // A refined skeleton was checked against the input's genus (refine()),
+    // converged or not.
+    const bool checked = report.converged || has_refined_;
     bool all = true;
     for(auto& t : report.components)
     {
       t.cycle_rank = t.cycle_rank - long(t.nodes) + 1;
       const bool isolated_vertex = t.vertices == 1;
-      t.verified = report.converged && (isolated_vertex ? t.nodes == 1 : t.closed && t.cycle_rank == t.genus);
+      t.verified = checked && (isolated_vertex ? t.nodes == 1 : t.closed && t.cycle_rank == t.genus);
       all = all && t.verified;
     }
-    report.topology_verified = all && report.converged;
+    report.topology_verified = all && checked;
     // Insideness is a claim about closed components: every node of one lies
     // strictly inside the shape.
     report.nodes_inside = true;
@@ -910,6 +923,10 @@ private:
   {
     std::ostringstream s;
     if(report.stopped_by_callback) s << "stopped by the callback after " << report.iterations << " iterations; ";
+    else if(!report.converged && stalled() && has_refined_)
+      s << "the iterations stalled after " << report.retries + 1 << " attempts (" << G_.inessential.size()
+        << " inessential triangles could not be contracted without changing the topology): the skeleton is the "
+           "level-set slicing, whose topology matches the input's; ";
     else if(!report.converged && stalled())
       s << "stalled after " << report.retries + 1 << " attempts: " << G_.inessential.size()
         << " inessential triangles could not be contracted without changing the topology; ";
