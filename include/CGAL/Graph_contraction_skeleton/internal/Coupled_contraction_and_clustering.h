@@ -158,7 +158,7 @@ public:
     mean_weight_ = surface_.number_of_vertices() ? wsum / double(surface_.number_of_vertices()) : 1.;
     compute_vertex_normals();
     time_.initialisation += std::chrono::duration<double>(Clock::now() - construction_).count();
-    restart(settings_.random_seed);
+    restart(settings_.random_seed, 0, compact_first());
   }
 
   void set_callback(Callback cb) { callback_ = std::move(cb); }
@@ -182,8 +182,8 @@ public:
   /// 0.6 per level and the seed cap doubles. Retries are also careful: they
   /// cluster the surface at every iteration. `compact`: surface clustering
   /// keeps the clusters compact (Moves::compact), else it makes any simple
-  /// move.
-  void restart(unsigned seed, unsigned attempt = 0, bool compact = true)
+  /// move (see compact_first()).
+  void restart(unsigned seed, unsigned attempt = 0, bool compact = false)
   {
     compact_ = compact;
     const double level = double(attempt / 2);
@@ -824,21 +824,19 @@ private:
   // The outer iterations to convergence, the certificate and its repairs,
   // with restarts from other seeds while a closed component fails it.
   //
-  // The first attempt keeps the clusters compact (Moves::compact), which
-  // makes every sweep and topology test cheaper. Compact clusters cannot
-  // always reshape enough for the contraction to go on: where that attempt
-  // stalls or fails the certificate (CGAL's femur, an aeroplane with its
-  // windows open), the attempts after it are those of any simple move, the
-  // same seed first, then the ladder of restart().
+  // On closed surfaces of genus 0 the first attempt keeps the clusters
+  // compact (compact_first()); where it stalls or fails the certificate,
+  // the attempts after it are those of any simple move, the same seed
+  // first, then the ladder of restart(). Elsewhere only the latter run.
   void iterate_and_certify(Skeletonization_report& report)
   {
-    const unsigned max_retries = 7;
-    for(unsigned attempt = 0;; ++attempt)
+    const unsigned first = compact_first() ? 0 : 1, last = 7;
+    for(unsigned attempt = first;; ++attempt)
     {
       report = Skeletonization_report();
-      report.retries = attempt;
+      report.retries = attempt - first;
       const unsigned rung = attempt == 0 ? 0 : attempt - 1;  // of the ladder of simple moves
-      if(attempt > 0) restart(settings_.random_seed + 7919u * rung, rung, false);
+      if(attempt > first) restart(settings_.random_seed + 7919u * rung, rung, false);
       if(!iterate(report)) break;              // stopped by the callback
       if(!G_.converged() && !stalled() && rung == 0) break;  // the caller's iteration limit
       certify_and_repair(report);
@@ -848,8 +846,23 @@ private:
       }
       bool failure = compact_ && !G_.converged();
       for(const auto& c : report.components) failure = failure || (c.closed && !c.verified);
-      if(!failure || attempt == max_retries) break;
+      if(!failure || attempt == last) break;
     }
+  }
+
+  // Whether the first attempt keeps the clusters compact (Moves::compact):
+  // when every component is closed and of genus 0. Compact clusters make
+  // every sweep and topology test cheaper, but they cannot always reshape
+  // enough for the contraction to finish around a handle or a border: on
+  // CGAL's sample meshes that attempt stalled or failed the certificate on
+  // 12 meshes with handles or borders (the kittens, femur, joint, elephant
+  // subdivided three times, an aeroplane with its windows open, ...), on none
+  // of genus 0, and the failed attempt doubled the time.
+  bool compact_first() const
+  {
+    for(Index c = 0; c < topo_.number_of_components; ++c)
+      if(topo_.component_vertices[c] > 1 && (!topo_.is_closed(c) || topo_.genus(c) != 0)) return false;
+    return true;
   }
 
   // Returns false when the callback asked to stop.
