@@ -754,9 +754,10 @@ private:
   }
 
   // Algorithm 1, line 7: Lloyd relaxation of the mesh vertices (Eq. 2),
-  // by simple moves only, so no cluster changes its topology, that lengthen
-  // the boundaries by one edge at most, so that clusters stay compact
-  // (Moves::compact in Lloyd_clustering.h).
+  // by simple moves only, so no cluster changes its topology; in the first
+  // attempt on closed genus-0 inputs, only by moves that lengthen the
+  // boundaries by one edge at most, so that clusters stay compact
+  // (Moves::compact in Lloyd_clustering.h, compact_first()).
   void cluster_surface()
   {
     wait_for_depth();

@@ -43,7 +43,8 @@ enum class Moves
   /// cluster whose centroid lies deep, and a strand winding over a body has
   /// a deeper centroid than a patch of the same area, so without this rule
   /// clusters smaller than the part they lie on grow into strands one or
-  /// two vertices wide (doc/quality_history.md).
+  /// two vertices wide (doc/quality_history.md). Used in the first attempt
+  /// on closed genus-0 inputs (Coupled_contraction_and_clustering.h).
   compact
 };
 
