@@ -1074,3 +1074,78 @@ BOOST_AUTO_TEST_CASE(union_test_agrees_with_region_test)
 }
 
 BOOST_AUTO_TEST_SUITE_END()
+
+// Moves::compact (surface clustering's first attempt on genus-0 inputs)
+// lengthens the boundary between clusters by one edge at most per move (the
+// mover has at most one neighbour more in the cluster it leaves than in the
+// one it joins); Moves::simple does not. An energy that welcomes every move
+// lets the rule alone decide which moves are made, from random clusterings
+// of a torus and of a genus-2 shape; it measures each move's growth of the
+// boundary as the move is made.
+BOOST_AUTO_TEST_SUITE(lloyd_clustering)
+
+struct Any_move_energy
+{
+  using Index = gcs::internal::Index;
+  int largest_growth = -100;  // cut edges added by one move, at most
+  std::size_t moves = 0;
+  void begin_sweep(const gcs::internal::Lloyd_clustering&) {}
+  double delta(const gcs::internal::Lloyd_clustering&, Index, Index, Index) const { return -1; }
+  void moved(const gcs::internal::Lloyd_clustering& c, Index v, Index a, Index b)
+  {
+    const auto& g = c.graph();
+    int in_a = 0, in_b = 0;
+    for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+    {
+      in_a += c.label(*p) == a;
+      in_b += c.label(*p) == b;
+    }
+    largest_growth = std::max(largest_growth, in_a - in_b);
+    ++moves;
+  }
+  double tolerance() const { return 0; }
+};
+
+BOOST_AUTO_TEST_CASE(compact_moves_lengthen_the_boundary_by_one_edge_at_most)
+{
+  using gcs::internal::Index;
+  using gcs::internal::Moves;
+  for(const Mesh& m : {gcs_test::torus().mesh, gcs_test::loops(2).mesh})
+  {
+    std::vector<double> xyz;
+    for(auto v : m.vertices())
+      for(int k = 0; k < 3; ++k) xyz.push_back(m.point(v)[k]);
+    std::vector<std::vector<Index> > polygons;
+    for(auto f : m.faces())
+    {
+      polygons.emplace_back();
+      for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) polygons.back().push_back(Index(v));
+    }
+    gcs::internal::Surface_graph g;
+    gcs::internal::Input_topology topo;
+    gcs::internal::surface_graph_from_polygons(xyz, polygons, g, topo);
+    for(unsigned seed = 0; seed < 4; ++seed)
+    {
+      CGAL::Random rng(seed);
+      std::vector<Index> seeds;
+      while(seeds.size() < 24)
+      {
+        const Index v = Index(rng.get_int(0, int(g.number_of_vertices())));
+        if(std::find(seeds.begin(), seeds.end(), v) == seeds.end()) seeds.push_back(v);
+      }
+      Any_move_energy compact, simple;
+      for(Moves rule : {Moves::compact, Moves::simple})
+      {
+        gcs::internal::Lloyd_clustering clustering(g);
+        clustering.grow_from_seeds(seeds);
+        Any_move_energy& energy = rule == Moves::compact ? compact : simple;
+        clustering.relax(energy, nullptr, rule, 3);
+      }
+      BOOST_TEST(compact.moves > 100u);         // the rule leaves moves to make
+      BOOST_TEST(compact.largest_growth <= 1);  // and bounds each one's growth
+      BOOST_TEST(simple.largest_growth > 1);    // which simple moves do not
+    }
+  }
+}
+
+BOOST_AUTO_TEST_SUITE_END()

@@ -854,11 +854,12 @@ private:
   // Whether the first attempt keeps the clusters compact (Moves::compact):
   // when every component is closed and of genus 0. Compact clusters make
   // every sweep and topology test cheaper, but they cannot always reshape
-  // enough for the contraction to finish around a handle or a border: on
-  // CGAL's sample meshes that attempt stalled or failed the certificate on
-  // 12 meshes with handles or borders (the kittens, femur, joint, elephant
-  // subdivided three times, an aeroplane with its windows open, ...), on none
-  // of genus 0, and the failed attempt doubled the time.
+  // enough for the contraction to finish around a handle or a border: made
+  // on every input, that attempt stalled or failed the certificate on 9 of
+  // CGAL's sample meshes (femur, joint, anchor_dense, boeing, ...), on the
+  // kittens and the aeroplane with open windows of ../shared and on elephant
+  // subdivided three times, all with handles or borders, on none of genus
+  // 0; and the failed attempt doubled the time.
   bool compact_first() const
   {
     for(Index c = 0; c < topo_.number_of_components; ++c)
@@ -999,7 +1000,7 @@ private:
   double ratio_ = 0.7, seed_cap_ = 200;  // of the current attempt
   unsigned iteration_cap_ = 100;          // of the current attempt
   bool careful_ = false;                  // of the current attempt: a retry clusters at every iteration
-  bool compact_ = true;                   // of the current attempt: see restart()
+  bool compact_ = false;                  // of the current attempt: see restart()
   static constexpr double min_vertices_per_cluster_for_clustering = 30;
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
