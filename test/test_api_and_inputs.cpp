@@ -966,6 +966,21 @@ BOOST_AUTO_TEST_CASE(mcf_and_our_skeletons)
 
 BOOST_AUTO_TEST_SUITE_END()
 
+// The package's surface graph of a mesh, in the mesh's vertex order.
+void surface_graph_of(const Mesh& m, gcs::internal::Surface_graph& g, gcs::internal::Input_topology& topo)
+{
+  std::vector<double> xyz;
+  for(auto v : m.vertices())
+    for(int k = 0; k < 3; ++k) xyz.push_back(m.point(v)[k]);
+  std::vector<std::vector<gcs::internal::Index> > polygons;
+  for(auto f : m.faces())
+  {
+    polygons.emplace_back();
+    for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) polygons.back().push_back(gcs::internal::Index(v));
+  }
+  gcs::internal::surface_graph_from_polygons(xyz, polygons, g, topo);
+}
+
 // The fast topology test of a union of two clusters (union_is_simple(), from
 // the clusters' summaries, used by graph contraction's merges of blocked
 // triangles) against the test that walks the whole region
@@ -988,18 +1003,9 @@ BOOST_AUTO_TEST_CASE(union_test_agrees_with_region_test)
   std::size_t passed = 0, failed = 0, on_border = 0;
   for(const Mesh& m : meshes)
   {
-    std::vector<double> xyz;
-    for(auto v : m.vertices())
-      for(int k = 0; k < 3; ++k) xyz.push_back(m.point(v)[k]);
-    std::vector<std::vector<Index> > polygons;
-    for(auto f : m.faces())
-    {
-      polygons.emplace_back();
-      for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) polygons.back().push_back(Index(v));
-    }
     gcs::internal::Surface_graph g;
     gcs::internal::Input_topology topo;
-    gcs::internal::surface_graph_from_polygons(xyz, polygons, g, topo);
+    surface_graph_of(m, g, topo);
     gcs::internal::renumber_vertices(g, topo, gcs::internal::breadth_first_numbering(g));
     for(unsigned seed = 0; seed < 6; ++seed)
     {
@@ -1112,18 +1118,9 @@ BOOST_AUTO_TEST_CASE(compact_moves_lengthen_the_boundary_by_one_edge_at_most)
   using gcs::internal::Moves;
   for(const Mesh& m : {gcs_test::torus().mesh, gcs_test::loops(2).mesh})
   {
-    std::vector<double> xyz;
-    for(auto v : m.vertices())
-      for(int k = 0; k < 3; ++k) xyz.push_back(m.point(v)[k]);
-    std::vector<std::vector<Index> > polygons;
-    for(auto f : m.faces())
-    {
-      polygons.emplace_back();
-      for(auto v : CGAL::vertices_around_face(m.halfedge(f), m)) polygons.back().push_back(Index(v));
-    }
     gcs::internal::Surface_graph g;
     gcs::internal::Input_topology topo;
-    gcs::internal::surface_graph_from_polygons(xyz, polygons, g, topo);
+    surface_graph_of(m, g, topo);
     for(unsigned seed = 0; seed < 4; ++seed)
     {
       CGAL::Random rng(seed);
