@@ -187,8 +187,10 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
 // stub, two of its radii long, which leaves the thick body's end ball (its
 // local radius is the body's; its tip can lie just above a band boundary).
 // And no branch invented: recall and precision at least 0.99 (the issue's
-// target; all eight are 1.000 in doc/quality.md). Node errors are not
-// asserted here: tube_junction_3's 95th percentile is 0.204.
+// target; all eight are 1.000 in doc/quality.md). Node errors: the issue's
+// targets too (tube_junction_3's 95th percentile was 0.204, its node next
+// to the junction pulled towards an arm, before the final centring took
+// the deepest point of such a section).
 BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
 {
   for(const char* name : {"tube_junction_3", "tube_junction_4", "tube_junction_5", "tube_junction_6",
@@ -200,6 +202,8 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
       BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
       BOOST_TEST(e.recall >= 0.99);
       BOOST_TEST(e.precision >= 0.99);
+      BOOST_TEST(e.node_error_mean <= 0.06);
+      BOOST_TEST(e.node_error_p95 <= 0.20);
     }
   }
 }
@@ -226,6 +230,10 @@ BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
 // off both axes: on loops_2, recall 0.978 and precision 0.9945, before
 // subdivide_edges_near_surface() gave such an edge a node at the corner's
 // centre (with a cluster of its own: check_closed_shape's guarantees).
+// The rail's node next to the middle T sat in the corner too, 0.62 local
+// radii off the axis (node error p95 0.623, mean 0.067), its section's
+// centroid pulled down the rung, before centre_on_cross_sections() took the
+// section's deepest point there (p95 0.155, mean 0.034).
 BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
 {
   gcs_test::Shape s = catalogue_shape("loops_2");
@@ -234,6 +242,8 @@ BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
   BOOST_TEST(e.recall >= 0.99);
   BOOST_TEST(e.precision >= 0.99);
   BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+  BOOST_TEST(e.node_error_mean <= 0.06);
+  BOOST_TEST(e.node_error_p95 <= 0.20);
 }
 
 // A ladder's rung whose two ends the distance reaches together lies in one

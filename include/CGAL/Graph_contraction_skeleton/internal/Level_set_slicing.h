@@ -200,7 +200,7 @@ public:
         if(degree(c) >= 3) climb_to_medial_point(c, out);
     }
     place_junctions_in_sight(out);
-    centre_on_cross_sections(out, 1);
+    centre_on_cross_sections(out, 1, true);
     subdivide_edges_near_surface(
       g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
       [this](double* x) { return climb_to_medial_point(x); },
@@ -1373,7 +1373,11 @@ private:
   /// through it orthogonal to the local axis (towards its neighbours),
   /// taken over the faces of its piece and of its neighbours; twice, as the
   /// axis moves with the nodes. A move that would leave the shape is not made.
-  void centre_on_cross_sections(Refined_skeleton& out, int rounds) const
+  /// With `deepest` (the last centring, once the pieces are final: node
+  /// positions steer the joins before it), a node whose centroid is less
+  /// than two thirds as deep as the deepest point of the section climbed to
+  /// from it (climb_in_plane()) takes that point instead.
+  void centre_on_cross_sections(Refined_skeleton& out, int rounds, bool deepest = false) const
   {
     const std::size_t n = g_.number_of_vertices();
     // Faces of every piece (a face belongs to the pieces of its vertices).
@@ -1445,8 +1449,15 @@ private:
         for(const Index* p = adj_begin(c); p != adj_end(c); ++p) section(*p);
         if(!(total > 0)) continue;
         const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
-        if(inside(y))
-          for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = y[d];
+        if(!inside(y)) continue;
+        // Next to a junction the plane also cuts the tube that joins there,
+        // and the centroid slides towards it, off the axis and close to the
+        // surface, while the section's deepest point near it stays on the
+        // axis. On a round section the centroid is that point already.
+        double z[3] = {y[0], y[1], y[2]};
+        const double* best = y;
+        if(deepest && climb_in_plane(z, u) && depth(z) > 1.5 * depth(y)) best = z;
+        for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
       }
       out.xyz.swap(moved);
       std::fill(stamp.begin(), stamp.end(), no_index);
@@ -1526,6 +1537,44 @@ private:
         for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
         d = dy;
         hint = hint_y;
+      }
+      else step *= 0.5;
+    }
+    return true;
+  }
+
+  /// climb() within the plane through x orthogonal to the unit vector u:
+  /// towards the centre of the section's largest inscribed disc. Stops where
+  /// the closest surface point lies (nearly) along u. False if x is outside.
+  bool climb_in_plane(double* x, const double* u, double tolerance = 1e-3) const
+  {
+    if(!inside(x)) return false;
+    const auto away = [u](const double* p, const double* q, double* dir) {
+      double along = 0;
+      for(int j = 0; j < 3; ++j) { dir[j] = p[j] - q[j]; along += dir[j] * u[j]; }
+      for(int j = 0; j < 3; ++j) dir[j] -= along * u[j];
+      return std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
+    };
+    double q[3], dir[3];
+    Index hint = no_index;
+    closest_(x, q, hint);
+    double d = length_between(x, q);
+    double norm = away(x, q, dir);
+    double step = 0.25 * d;
+    for(int it = 0; it < 60 && step > tolerance * d && norm > 0.1 * d; ++it)
+    {
+      double y[3];
+      for(int j = 0; j < 3; ++j) y[j] = x[j] + step * dir[j] / norm;
+      double qy[3];
+      Index hint_y = hint;
+      closest_(y, qy, hint_y);
+      const double dy = length_between(y, qy);
+      if(dy > d)  // steps shorter than the depth: y is inside like x
+      {
+        for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
+        d = dy;
+        hint = hint_y;
+        norm = away(x, q, dir);
       }
       else step *= 0.5;
     }
