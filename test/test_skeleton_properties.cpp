@@ -254,7 +254,9 @@ BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
 // and 5 of 97. split_bridging_junctions() now splits those pieces (in up to
 // three rounds) where that leaves fewer edges outside, and
 // place_junctions_in_sight() tries the T's centre (the point of a rail's
-// segment nearest the rung's node, climbed).
+// segment nearest the rung's node, climbed). The rails' nodes beside the
+// T's are on the axis (node error p95 loops_6 0.241, loops_9 0.367 before
+// the last centring took the sections' deepest points; 0.155 and 0.125).
 BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
 {
   for(const char* name : {"loops_6", "loops_9", "loops_10"})
@@ -267,6 +269,8 @@ BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
       BOOST_TEST(gcs_test::edges_leaving(s.mesh, r.skeleton) == 0u);
       BOOST_TEST(e.recall >= 0.99);
       BOOST_TEST(e.precision >= 0.99);
+      BOOST_TEST(e.node_error_mean <= 0.06);
+      BOOST_TEST(e.node_error_p95 <= 0.20);
     }
   }
 }

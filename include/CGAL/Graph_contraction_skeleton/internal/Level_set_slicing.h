@@ -1375,7 +1375,7 @@ private:
   /// axis moves with the nodes. A move that would leave the shape is not made.
   /// With `deepest` (the last centring, once the pieces are final: node
   /// positions steer the joins before it), a node whose centroid is less
-  /// than two thirds as deep as the deepest point of the section climbed to
+  /// than four fifths as deep as the deepest point of the section climbed to
   /// from it (climb_in_plane()) takes that point instead.
   void centre_on_cross_sections(Refined_skeleton& out, int rounds, bool deepest = false) const
   {
@@ -1456,7 +1456,7 @@ private:
         // axis. On a round section the centroid is that point already.
         double z[3] = {y[0], y[1], y[2]};
         const double* best = y;
-        if(deepest && climb_in_plane(z, u) && depth(z) > 1.5 * depth(y)) best = z;
+        if(deepest && climb_in_plane(z, u) && depth(z) > 1.25 * depth(y)) best = z;
         for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
       }
       out.xyz.swap(moved);
