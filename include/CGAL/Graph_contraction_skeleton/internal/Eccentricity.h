@@ -123,7 +123,8 @@ public:
     double p[3];
     const std::size_t t = closest(c, p, hint);
     hint = Index(t);
-    const double* n = pseudo_normal(t, Point(p[0], p[1], p[2]));
+    double edge_normal[3];
+    const double* n = pseudo_normal(t, Point(p[0], p[1], p[2]), edge_normal);
     double d[3] = {c[0] - p[0], c[1] - p[1], c[2] - p[2]};
     const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     const double side = d[0] * n[0] + d[1] * n[1] + d[2] * n[2];
@@ -279,7 +280,7 @@ private:
     const std::size_t m = ids.size();
     vertex_normals_.assign(3 * g.number_of_vertices(), 0.);
     corner_.assign(3 * m, 0);
-    edge_normals_.assign(9 * m, 0.);
+    twin_.assign(3 * m, no_index);
     // The kept triangles on each edge of g: at most two, as the input has
     // no edge used twice in the same direction. Edge k of t is g's edge
     // edges[t][k].
@@ -300,27 +301,27 @@ private:
         s[s[0] == no_index ? 0 : 1] = t;
       }
     for(std::size_t v = 0; v < g.number_of_vertices(); ++v) normalize(&vertex_normals_[3 * v]);
-    // Edge a -> b of t: its normal plus that of the twin, the other kept
-    // triangle on the edge if it runs b -> a (none on a border, next to a
-    // dropped triangle, or where the orientations disagree).
+    // The twin of edge a -> b of t: the other kept triangle on the edge if
+    // it runs b -> a (none on a border, next to a dropped triangle, or where
+    // the orientations disagree). The edge's normal is made from the two
+    // faces' when a query needs it (pseudo_normal()): stored per triangle
+    // edge, 9 doubles a triangle, they were the structure's largest array.
     for(Index t = 0; t < m; ++t)
       for(int k = 0; k < 3; ++k)
       {
         const Index a = ids[t][k], b = ids[t][(k + 1) % 3];
-        double* e = &edge_normals_[9 * t + 3 * k];
-        for(int j = 0; j < 3; ++j) e[j] = normals_[3 * t + j];
         const auto& s = on_edge[edges[t][k]];
         const Index o = s[0] == t ? s[1] : s[0];
         if(o != no_index && ((ids[o][0] == b && ids[o][1] == a) || (ids[o][1] == b && ids[o][2] == a) ||
                              (ids[o][2] == b && ids[o][0] == a)))
-          for(int j = 0; j < 3; ++j) e[j] += normals_[3 * o + j];
-        normalize(e);
+          twin_[3 * t + k] = o;
       }
   }
 
   // The pseudo-normal at point p of triangle t: the face's, an edge's or a
-  // vertex's, by p's barycentric coordinates.
-  const double* pseudo_normal(std::size_t t, const Point& p) const
+  // vertex's, by p's barycentric coordinates. An edge's is written into
+  // `edge_normal`: the unit sum of the face's normal and its twin's.
+  const double* pseudo_normal(std::size_t t, const Point& p, double edge_normal[3]) const
   {
     const Triangle& tr = triangles_[t];
     const K::Vector_3 v0 = tr[1] - tr[0], v1 = tr[2] - tr[0], v2 = p - tr[0];
@@ -337,13 +338,21 @@ private:
       else nonzero = k;
     }
     if(zeros == 0) return &normals_[3 * t];
-    if(zeros == 1) return &edge_normals_[9 * t + 3 * ((zero + 1) % 3)];  // the edge opposite corner `zero`
+    if(zeros == 1)  // the edge opposite corner `zero`
+    {
+      const Index o = twin_[3 * t + (zero + 1) % 3];
+      for(int j = 0; j < 3; ++j) edge_normal[j] = normals_[3 * t + j];
+      if(o != no_index)
+        for(int j = 0; j < 3; ++j) edge_normal[j] += normals_[3 * std::size_t(o) + j];
+      normalize(edge_normal);
+      return edge_normal;
+    }
     return &vertex_normals_[3 * std::size_t(corner_[3 * t + nonzero])];
   }
 
   std::vector<Triangle> triangles_;
   std::vector<double> normals_;         // per kept triangle, unit, outward
-  std::vector<double> edge_normals_;    // per kept triangle, 3 edges (corner k to k+1)
+  std::vector<Index> twin_;             // per kept triangle, 3 edges (corner k to k+1): the twin or no_index
   std::vector<double> vertex_normals_;  // per vertex, angle-weighted
   std::vector<Index> corner_;           // per kept triangle, its 3 vertex ids
   std::unique_ptr<Tree> tree_;
