@@ -39,7 +39,6 @@
 #include <CGAL/AABB_triangle_primitive.h>
 #include <CGAL/Simple_cartesian.h>
 
-#include <boost/iterator/function_output_iterator.hpp>
 
 #include <algorithm>
 #include <array>
@@ -175,7 +174,8 @@ public:
   bool crosses_surface(const double a[3], const double b[3]) const
   {
     if(empty()) return true;
-    return tree_->do_intersect(K::Segment_3(Point(a[0], a[1], a[2]), Point(b[0], b[1], b[2])));
+    const K::Segment_3 s(Point(a[0], a[1], a[2]), Point(b[0], b[1], b[2]));
+    return first_hit(s, [&s](Iterator it) { return CGAL::do_intersect(s, *it); });
   }
 
   /// Whether surface vertex `v`, at `pv`, is visible from `x`: the open
@@ -195,17 +195,13 @@ public:
       const double len = std::sqrt(CGAL::squared_distance(a, b));
       if(len > clear) start = a + (clear / len) * (b - a);
     }
-    bool blocked = false;  // the hits are inspected as they come: no list per query
-    auto inspect = [&](Iterator it) {
-      if(blocked) return;
+    const K::Segment_3 s(start, b);
+    return !first_hit(s, [&](Iterator it) {
       const Index* f = &corner_[3 * std::size_t(it - triangles_.begin())];
-      if(f[0] == v || f[1] == v || f[2] == v) return;
-      if(it->has_on(b) && CGAL::orientation(it->vertex(0), it->vertex(1), it->vertex(2), a) != CGAL::COPLANAR)
-        return;
-      blocked = true;
-    };
-    tree_->all_intersected_primitives(K::Segment_3(start, b), boost::make_function_output_iterator(inspect));
-    return !blocked;
+      if(f[0] == v || f[1] == v || f[2] == v) return false;
+      if(!CGAL::do_intersect(s, *it)) return false;
+      return !(it->has_on(b) && CGAL::orientation(it->vertex(0), it->vertex(1), it->vertex(2), a) != CGAL::COPLANAR);
+    });
   }
 
   /// A radius around `x` within which there is no surface point, for
@@ -316,6 +312,74 @@ private:
                              (ids[o][2] == b && ids[o][0] == a)))
           twin_[3 * t + k] = o;
       }
+  }
+
+  // Segment queries (sees(), crosses_surface()) are most of the tree's
+  // work on the visibility tests, and most of that is boxes: a slab test
+  // with the segment's inverse direction made once, on boxes widened by
+  // 1e-9 (the coordinates are normalised, Surface_graph.h: the diagonal is
+  // within a factor of two of 1), rejects only boxes the segment misses by
+  // more than rounding could account for. The traversal stops at the first
+  // triangle for which `hit` (which does the exact test) returns true.
+  // AABB_tree::traversal() and its traits' interface (go_further(),
+  // intersection(), do_intersect() on a node) are those of CGAL's own
+  // queries (AABB_traversal_traits.h).
+  template <class Hit>
+  class First_hit_along_segment
+  {
+  public:
+    First_hit_along_segment(const K::Segment_3& s, const Hit& hit) : hit_(hit)
+    {
+      for(int k = 0; k < 3; ++k)
+      {
+        origin_[k] = s.source()[k];
+        const double d = s.target()[k] - s.source()[k];
+        flat_[k] = !(std::abs(d) > 1e-300);
+        inverse_[k] = flat_[k] ? 0. : 1. / d;
+      }
+    }
+    bool go_further() const { return !found_; }
+    void intersection(const K::Segment_3&, const Primitive& p)
+    {
+      if(!found_ && hit_(p.id())) found_ = true;
+    }
+    template <class Node>
+    bool do_intersect(const K::Segment_3&, const Node& node) const
+    {
+      const CGAL::Bbox_3& box = node.bbox();
+      const double margin = 1e-9;
+      double t0 = 0, t1 = 1;
+      for(int k = 0; k < 3; ++k)
+      {
+        const double lo = box.min(k) - margin, hi = box.max(k) + margin;
+        if(flat_[k])
+        {
+          if(origin_[k] < lo || origin_[k] > hi) return false;
+          continue;
+        }
+        double ta = (lo - origin_[k]) * inverse_[k], tb = (hi - origin_[k]) * inverse_[k];
+        if(ta > tb) std::swap(ta, tb);
+        t0 = std::max(t0, ta);
+        t1 = std::min(t1, tb);
+        if(t0 > t1) return false;
+      }
+      return true;
+    }
+    bool found() const { return found_; }
+
+  private:
+    const Hit& hit_;
+    double origin_[3], inverse_[3];
+    bool flat_[3];
+    bool found_ = false;
+  };
+
+  template <class Hit>
+  bool first_hit(const K::Segment_3& s, const Hit& hit) const
+  {
+    First_hit_along_segment<Hit> traversal(s, hit);
+    tree_->traversal(s, traversal);
+    return traversal.found();
   }
 
   // The pseudo-normal at point p of triangle t: the face's, an edge's or a
