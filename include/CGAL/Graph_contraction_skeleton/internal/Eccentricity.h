@@ -97,6 +97,9 @@ public:
     {
       tree_ = std::make_unique<Tree>(triangles_.begin(), triangles_.end());
       tree_->build();  // now, not lazily: queries may run in parallel
+      const CGAL::Bbox_3 box = tree_->bbox();
+      for(int k = 0; k < 3; ++k)
+        segment_margin_ = std::max(segment_margin_, 1e-9 * std::max(std::abs(box.min(k)), std::abs(box.max(k))));
       // Queries without a hint start from the nearest of these points: one
       // triangle corner in four is as good a start as all of them, and its
       // kd-tree is four times cheaper to build (0.2 s against 0.9 s for the
@@ -317,18 +320,17 @@ private:
   // Segment queries (sees(), crosses_surface()) are most of the tree's
   // work on the visibility tests, and most of that is boxes: a slab test
   // with the segment's inverse direction made once, on boxes widened by
-  // 1e-9 (the coordinates are normalised, Surface_graph.h: the diagonal is
-  // within a factor of two of 1), rejects only boxes the segment misses by
-  // more than rounding could account for. The traversal stops at the first
-  // triangle for which `hit` (which does the exact test) returns true.
-  // AABB_tree::traversal() and its traits' interface (go_further(),
-  // intersection(), do_intersect() on a node) are those of CGAL's own
-  // queries (AABB_traversal_traits.h).
+  // `margin` (1e-9 of the largest coordinate of the tree's box), rejects
+  // only boxes the segment misses by more than rounding could account for.
+  // The traversal stops at the first triangle for which `hit` (which does
+  // the exact test) returns true. AABB_tree::traversal() and its traits'
+  // interface (go_further(), intersection(), do_intersect() on a node) are
+  // those of CGAL's own queries (CGAL/AABB_tree/internal/AABB_traversal_traits.h).
   template <class Hit>
   class First_hit_along_segment
   {
   public:
-    First_hit_along_segment(const K::Segment_3& s, const Hit& hit) : hit_(hit)
+    First_hit_along_segment(const K::Segment_3& s, const Hit& hit, double margin) : hit_(hit), margin_(margin)
     {
       for(int k = 0; k < 3; ++k)
       {
@@ -347,11 +349,10 @@ private:
     bool do_intersect(const K::Segment_3&, const Node& node) const
     {
       const CGAL::Bbox_3& box = node.bbox();
-      const double margin = 1e-9;
       double t0 = 0, t1 = 1;
       for(int k = 0; k < 3; ++k)
       {
-        const double lo = box.min(k) - margin, hi = box.max(k) + margin;
+        const double lo = box.min(k) - margin_, hi = box.max(k) + margin_;
         if(flat_[k])
         {
           if(origin_[k] < lo || origin_[k] > hi) return false;
@@ -369,6 +370,7 @@ private:
 
   private:
     const Hit& hit_;
+    double margin_;
     double origin_[3], inverse_[3];
     bool flat_[3];
     bool found_ = false;
@@ -377,7 +379,7 @@ private:
   template <class Hit>
   bool first_hit(const K::Segment_3& s, const Hit& hit) const
   {
-    First_hit_along_segment<Hit> traversal(s, hit);
+    First_hit_along_segment<Hit> traversal(s, hit, segment_margin_);
     tree_->traversal(s, traversal);
     return traversal.found();
   }
@@ -417,6 +419,7 @@ private:
   std::vector<Triangle> triangles_;
   std::vector<double> normals_;         // per kept triangle, unit, outward
   std::vector<Index> twin_;             // per kept triangle, 3 edges (corner k to k+1): the twin or no_index
+  double segment_margin_ = 0;           // widening of the boxes for segment queries (First_hit_along_segment)
   std::vector<double> vertex_normals_;  // per vertex, angle-weighted
   std::vector<Index> corner_;           // per kept triangle, its 3 vertex ids
   std::unique_ptr<Tree> tree_;
