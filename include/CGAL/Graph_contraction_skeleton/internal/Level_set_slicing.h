@@ -1513,50 +1513,26 @@ private:
     bool reached;  // false: it started outside the shape
   };
 
-  /// The climb itself (climb_to_medial_point() without the memo).
-  bool climb(double* x, double tolerance) const
+  /// The climb itself (climb_to_medial_point() without the memo): steps
+  /// away from the closest surface point while the depth grows. With `u`
+  /// (a unit vector), within the plane through x orthogonal to it: towards
+  /// the centre of the section's largest inscribed disc (climb_in_plane()),
+  /// stopping where the closest surface point lies (nearly) along u.
+  bool climb(double* x, double tolerance, const double* u = nullptr) const
   {
     if(!inside(x)) return false;
-    double q[3];
-    Index hint = no_index;  // each step starts its search from the last closest triangle
-    closest_(x, q, hint);
-    double d = length_between(x, q);
-    double step = 0.25 * d;
-    for(int it = 0; it < 60 && step > tolerance * d; ++it)
-    {
-      double y[3];
-      for(int j = 0; j < 3; ++j) y[j] = x[j] + step * (x[j] - q[j]) / d;
-      double qy[3];
-      Index hint_y = hint;
-      closest_(y, qy, hint_y);
-      const double dy = length_between(y, qy);
-      // Steps are shorter than the depth, so y is inside like x: the ball
-      // of radius d around x holds no surface point.
-      if(dy > d)
-      {
-        for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
-        d = dy;
-        hint = hint_y;
-      }
-      else step *= 0.5;
-    }
-    return true;
-  }
-
-  /// climb() within the plane through x orthogonal to the unit vector u:
-  /// towards the centre of the section's largest inscribed disc. Stops where
-  /// the closest surface point lies (nearly) along u. False if x is outside.
-  bool climb_in_plane(double* x, const double* u, double tolerance = 1e-3) const
-  {
-    if(!inside(x)) return false;
+    // The step's direction, unnormalised, and its length.
     const auto away = [u](const double* p, const double* q, double* dir) {
-      double along = 0;
-      for(int j = 0; j < 3; ++j) { dir[j] = p[j] - q[j]; along += dir[j] * u[j]; }
-      for(int j = 0; j < 3; ++j) dir[j] -= along * u[j];
+      for(int j = 0; j < 3; ++j) dir[j] = p[j] - q[j];
+      if(u != nullptr)
+      {
+        const double along = dir[0] * u[0] + dir[1] * u[1] + dir[2] * u[2];
+        for(int j = 0; j < 3; ++j) dir[j] -= along * u[j];
+      }
       return std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
     };
     double q[3], dir[3];
-    Index hint = no_index;
+    Index hint = no_index;  // each step starts its search from the last closest triangle
     closest_(x, q, hint);
     double d = length_between(x, q);
     double norm = away(x, q, dir);
@@ -1569,7 +1545,9 @@ private:
       Index hint_y = hint;
       closest_(y, qy, hint_y);
       const double dy = length_between(y, qy);
-      if(dy > d)  // steps shorter than the depth: y is inside like x
+      // Steps are shorter than the depth, so y is inside like x: the ball
+      // of radius d around x holds no surface point.
+      if(dy > d)
       {
         for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
         d = dy;
@@ -1580,6 +1558,9 @@ private:
     }
     return true;
   }
+
+  /// climb() within the plane through x orthogonal to the unit vector u.
+  bool climb_in_plane(double* x, const double* u, double tolerance = 1e-3) const { return climb(x, tolerance, u); }
 
   static double distance_to_segment(const double* x, const double* a, const double* b)
   {
