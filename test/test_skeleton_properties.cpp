@@ -188,9 +188,9 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
 // local radius is the body's; its tip can lie just above a band boundary).
 // And no branch invented: recall and precision at least 0.99 (the issue's
 // target; all eight are 1.000 in doc/quality.md). Node errors: the issue's
-// targets too (tube_junction_3's 95th percentile was 0.204, its node next
-// to the junction pulled towards an arm, before the final centring took
-// the deepest point of such a section).
+// targets too (tube_junction_3's 95th percentile was 0.204, and 0.074 once
+// the final centring took a section's deepest point where its centroid is
+// shallow).
 BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
 {
   for(const char* name : {"tube_junction_3", "tube_junction_4", "tube_junction_5", "tube_junction_6",
