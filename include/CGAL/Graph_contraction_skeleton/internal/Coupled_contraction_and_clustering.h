@@ -114,7 +114,8 @@ struct Time_breakdown
 struct Skeletonization_report
 {
   bool converged = false;            ///< no inessential triangle is left
-  bool topology_verified = false;    ///< converged, and every component is closed with cycle rank = genus
+  bool topology_verified = false;    ///< every component is closed with cycle rank = genus, checked on the
+                                     ///< converged graph or, where every attempt stalled, on the slicing output
   bool nodes_inside = false;         ///< every node is strictly inside (closed input)
   bool stopped_by_callback = false;
   unsigned iterations = 0;
