@@ -26,6 +26,7 @@
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
 
+#include "huge_page_heap.h"
 #include "plain_off_reader.h"
 
 #include <boost/graph/connected_components.hpp>
@@ -617,6 +618,7 @@ std::string ground_truth_json(const std::string& file, std::size_t polylines, co
 
 int main(int argc, char** argv)
 {
+  back_heap_with_huge_pages();  // a one-shot process: its page faults are a fifth of a run's time
   const Options opt = parse(argc, argv);
   const Truth truth = opt.ground_truth.empty() ? Truth() : read_truth(opt.ground_truth);
   const Clock::time_point reading = Clock::now();
