@@ -275,6 +275,22 @@ BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
   }
 }
 
+// An edge between two inside nodes can leave the shape (the outer side of
+// a bend, across a ladder's corner): on loops_7 one of 70 edges did
+// (precision 0.9953), before
+// subdivide_edges_near_surface() split such edges too, with a node climbed
+// from just inside the surface below the edge (the same tests and cluster
+// as for an edge that cuts a corner).
+BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
+{
+  gcs_test::Shape s = catalogue_shape("loops_7");
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+  BOOST_TEST(gcs_test::edges_leaving(s.mesh, r.skeleton) == 0u);
+  BOOST_TEST(e.recall >= 0.99);
+  BOOST_TEST(e.precision >= 0.99);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -41,7 +41,8 @@
 //     moves where it sees all its neighbours; last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
-//     own (medial_edge_subdivision.h).
+//     own, and so does an edge that leaves the shape, the climb starting
+//     just inside the surface below it (medial_edge_subdivision.h).
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries
@@ -203,6 +204,10 @@ public:
     centre_on_cross_sections(out, 1, true);
     subdivide_edges_near_surface(
       g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
+      [this](const double* p, double* q) {
+        Index hint = no_index;
+        closest_(p, q, hint);
+      },
       [this](double* x) { return climb_to_medial_point(x); },
       [this](const double* a, const double* b) { return segment_inside(a, b); },
       [this](const double* x, const double* p) { return sees_surface_point(x, p); });

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // Algorithm 1, line 7 (refinement), the last step: an edge that cuts a
-// corner gets a node on the medial axis.
+// corner, or leaves the shape, gets a node on the medial axis.
 //
 // Where a tube meets another at a right angle (a ladder's rung on its rail,
 // a rectangular loop's corner), the slicing's pieces can lean across the
@@ -53,10 +53,19 @@ namespace internal {
 /// vertices see the new node than saw their own (`sees_vertex(x, p)`:
 /// whether the surface point p is visible from x).
 /// Returns the number of nodes added.
-template <class Inside, class Depth, class Climb, class Sees, class SeesVertex>
+///
+/// An edge whose segment leaves the shape between its two inside nodes (the
+/// outer side of a bend, the fork between two fingers) is split the same
+/// way, the climb starting from just inside the surface, below the middle
+/// of the part of the segment that is outside (`closest(p, q)`: the surface
+/// point q closest to p), with the same tests but the distance to the edge
+/// (the medial point of a bend lies farther from an edge that leaves it);
+/// the new edges then stay inside.
+template <class Inside, class Depth, class Closest, class Climb, class Sees, class SeesVertex>
 std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
-                                         const Depth& depth, const Climb& climb, const Sees& sees,
-                                         const SeesVertex& sees_vertex, double cut = 0.3, double ratio = 0.5)
+                                         const Depth& depth, const Closest& closest, const Climb& climb,
+                                         const Sees& sees, const SeesVertex& sees_vertex, double cut = 0.3,
+                                         double ratio = 0.5)
 {
   const std::size_t n = g.number_of_vertices();
   auto distance = [](const double* p, const double* q) {
@@ -83,6 +92,32 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     }
     return least;
   };
+  // For an edge that leaves the shape: the middle of the outside samples
+  // among 17 along it, pushed through its closest surface point to a
+  // quarter of `reference` inside (or half the way back, if the outside
+  // point is nearer than that). False if no sample is outside or the point
+  // reached is not inside.
+  auto start_inside_below_outside_part = [&](const double* a, const double* b, double reference, double* x) {
+    constexpr int samples = 17;
+    int first = 0, last = 0;
+    for(int i = 1; i <= samples; ++i)
+    {
+      double p[3];
+      along(a, b, double(i) / double(samples + 1), p);
+      if(inside(p)) continue;
+      if(first == 0) first = i;
+      last = i;
+    }
+    if(first == 0) return false;
+    double p[3], q[3];
+    along(a, b, 0.5 * double(first + last) / double(samples + 1), p);
+    closest(p, q);
+    const double out = distance(p, q);
+    if(!(out > 0)) return false;
+    const double step = std::min(0.25 * reference, 0.5 * out);
+    for(int j = 0; j < 3; ++j) x[j] = q[j] + step * (q[j] - p[j]) / out;
+    return inside(x);
+  };
   std::vector<char> visited(n, 0);
   std::vector<Index> order, start;
   // The vertices of every node, in increasing order, kept up to date.
@@ -103,7 +138,8 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     const double reference = std::min(depth(A.data()), depth(B.data()));
     double m[3];
     const double least = least_depth(A.data(), B.data(), 9, m);
-    if(!(least >= 0) || least >= cut * reference) { keep(); continue; }
+    if(!(least >= 0) && !start_inside_below_outside_part(A.data(), B.data(), reference, m)) { keep(); continue; }
+    if(least >= cut * reference) { keep(); continue; }
     // A climb takes steps of at most a quarter of its start's depth: from
     // near the surface, it takes several.
     bool climbed = true;
@@ -118,7 +154,7 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     for(int j = 0; j < 3; ++j) { ab[j] = B[j] - A[j]; am[j] = m[j] - A[j]; l2 += ab[j] * ab[j]; t += ab[j] * am[j]; }
     double foot[3];
     along(A.data(), B.data(), l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0., foot);
-    if(!inside(m) || depth(m) < ratio * reference || distance(m, foot) > 2 * reference ||
+    if(!inside(m) || depth(m) < ratio * reference || (least >= 0 && distance(m, foot) > 2 * reference) ||
        !sees(A.data(), m) || !sees(m, B.data()) || !(least_depth(A.data(), m, 5, nullptr) > least) ||
        !(least_depth(m, B.data(), 5, nullptr) > least))
     {
