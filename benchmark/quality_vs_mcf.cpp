@@ -679,14 +679,15 @@ std::string cell_text(const std::string& text)
 
 enum Column
 {
-  C_SET, C_INPUT, C_VERTICES, C_GENUS, C_METHOD, C_TIME, C_NODES, C_RANK, C_TOPOLOGY, C_INSIDE, C_MAPPED,
+  C_SET, C_INPUT, C_VERTICES, C_GENUS, C_METHOD, C_TIME, C_NODES, C_RANK, C_TOPOLOGY, C_INSIDE, C_EDGES_INSIDE,
+  C_MAPPED,
   C_REL_OWN, C_REL_ANY, C_CENTRED, C_ERR_MEAN, C_ERR_P95, C_ERR_MAX, C_RECALL, C_PRECISION, C_LEAVES,
   C_UNCHANGED, C_HAUSDORFF, C_NOTES, NUMBER_OF_COLUMNS
 };
 
 const char* const column_titles[NUMBER_OF_COLUMNS] = {
   "set", "input", "vertices", "genus", "method", "time (s)", "nodes", "cycle rank", "topology ok",
-  "nodes inside", "vertices mapped", "reliability own node", "reliability any node", "centredness mean",
+  "nodes inside", "edges inside", "vertices mapped", "reliability own node", "reliability any node", "centredness mean",
   "node error mean", "node error p95", "node error max", "recall", "precision", "leaves (skeleton / truth)",
   "topology unchanged", "Hausdorff / diagonal", "notes"};
 
@@ -751,6 +752,7 @@ std::vector<Row> rows_of(const Case_result& c)
                                                      : std::string());
     row[C_TOPOLOGY] = yes_no(e.topology_matches);
     row[C_INSIDE] = fraction(e.fraction_nodes_inside);
+    row[C_EDGES_INSIDE] = fraction(e.fraction_edges_inside);
     row[C_MAPPED] = fraction(e.fraction_vertices_mapped);
     row[C_REL_OWN] = fraction(e.reliability_own_node);
     row[C_REL_ANY] = fraction(e.reliability_any_node);
@@ -831,6 +833,11 @@ std::vector<Target> targets()
   t.push_back({"cycle rank = genus, one skeleton component per mesh component (topology ok)",
                "generated + CGAL, closed", main_set, topology});
   t.push_back({"every node inside", "generated + CGAL, closed", main_set, inside});
+  t.push_back({"every edge inside (not one of the issue's targets)", "generated + CGAL, closed", main_set,
+               [ev](const Case_result& c, int m, std::string& v) {
+                 v = fraction(ev(c, m).fraction_edges_inside);
+                 return ev(c, m).fraction_edges_inside == 1.;
+               }});
   t.push_back({"every vertex mapped", "generated + CGAL, closed", main_set, mapped});
   t.push_back({"node error mean ≤ 6% of the local radius", "generated", generated,
                [truth](const Case_result& c, int m, std::string& v) {
@@ -1096,7 +1103,7 @@ std::string column_notes()
   return "Columns: *genus* from the mesh (sum over components, border loops capped; `evaluate_skeleton`). "
          "*cycle rank* = edges − nodes + components of the skeleton. *topology ok*: `topology_matches` "
          "(one skeleton component per mesh component, of cycle rank = its genus, no unused node). *nodes inside*, "
-         "*vertices mapped*, *reliability* (vertices visible from their own node / from one of the 16 nearest "
+         "*edges inside* (both nodes inside, the segment meeting no face), *vertices mapped*, *reliability* (vertices visible from their own node / from one of the 16 nearest "
          "nodes) are fractions, rounded down (1.0000 means all); n/a on open meshes. *centredness mean*: 0 is "
          "centred. *node error*: distance to the true curve / local radius (generated shapes, and copies of "
          "them, against the clean shape's truth). *recall* / *precision*: the fraction of the true curve within "

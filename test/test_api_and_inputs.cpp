@@ -649,6 +649,7 @@ BOOST_AUTO_TEST_CASE(spurious_branch)
   BOOST_TEST(std::abs(g.node_error_max - 1.5 / median_radius(c.truth)) < 0.01);
   const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
   BOOST_TEST(e.fraction_nodes_inside == 17. / 18);
+  BOOST_TEST(e.fraction_edges_inside == 16. / 17);  // the branch's edge ends outside
   BOOST_TEST(e.topology_matches);  // the tip is in the component the capsule maps to
   BOOST_TEST(e.leaves == 3u);
 }
@@ -664,6 +665,7 @@ BOOST_AUTO_TEST_CASE(node_outside)
   const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(c.shape.mesh, s);
   const double nv = double(num_vertices(c.shape.mesh));
   BOOST_TEST(e.fraction_nodes_inside == 16. / 17);
+  BOOST_TEST(e.fraction_edges_inside == 14. / 16);  // the two edges of the node outside
   BOOST_TEST(e.reliability_own_node == 1 - double(s[8].vertices.size()) / nv);
   BOOST_TEST(e.reliability_any_node == 1.);
   BOOST_TEST(e.fraction_vertices_mapped == 1.);
@@ -747,6 +749,7 @@ BOOST_AUTO_TEST_CASE(mesh_with_a_hole)
   BOOST_TEST(e.mesh_genus == 1);
   BOOST_TEST(e.topology_matches);
   BOOST_TEST(std::isnan(e.fraction_nodes_inside));
+  BOOST_TEST(std::isnan(e.fraction_edges_inside));
   BOOST_TEST(std::isnan(e.reliability_own_node));
   BOOST_TEST(std::isnan(e.reliability_any_node));
   BOOST_TEST(e.centredness_max < 0.05);  // still measured: the ring nodes are on the tube's axis
@@ -913,6 +916,38 @@ BOOST_AUTO_TEST_CASE(vertex_point_map_and_geom_traits)
   BOOST_TEST(std::abs(a.centredness_mean - b.centredness_mean) < 1e-9);
   BOOST_TEST(std::abs(a.centredness_max - b.centredness_max) < 1e-9);
   BOOST_TEST(a.centredness_max > 0.1);  // off centre, so the comparison means something
+}
+
+// Edges between nodes inside can still leave the shape: on a torus (ring
+// radius 2, tube radius 0.5), the chords of a regular octagon on the ring
+// stay inside (their middles 2 cos(pi/8) = 1.85 from the axis), a diameter
+// crosses the hole, and the sides of a square on the ring (middles 1.41 from
+// the axis) run through the hole too.
+BOOST_AUTO_TEST_CASE(edges_through_the_surface)
+{
+  const gcs_test::Shape torus = gcs_test::torus(2, 0.5, 64, 24);
+  auto on_ring = [](int i, int n) {
+    const double u = 2 * M_PI * i / n;
+    return Point(2 * std::cos(u), 2 * std::sin(u), 0);
+  };
+  std::vector<Point> octagon, square;
+  for(int i = 0; i < 8; ++i) octagon.push_back(on_ring(i, 8));
+  for(int i = 0; i < 4; ++i) square.push_back(on_ring(i, 4));
+  std::vector<std::pair<int, int> > octagon_edges, square_edges;
+  for(int i = 0; i < 8; ++i) octagon_edges.emplace_back(i, (i + 1) % 8);
+  for(int i = 0; i < 4; ++i) square_edges.emplace_back(i, (i + 1) % 4);
+  const gcs::Skeleton_evaluation ring = gcs::evaluate_skeleton(torus.mesh, hand_made(torus.mesh, octagon, octagon_edges));
+  BOOST_TEST(ring.fraction_nodes_inside == 1.);
+  BOOST_TEST(ring.fraction_edges_inside == 1.);
+  BOOST_TEST(ring.topology_matches);
+  octagon_edges.emplace_back(0, 4);
+  const gcs::Skeleton_evaluation diameter =
+    gcs::evaluate_skeleton(torus.mesh, hand_made(torus.mesh, octagon, octagon_edges));
+  BOOST_TEST(diameter.fraction_nodes_inside == 1.);
+  BOOST_TEST(diameter.fraction_edges_inside == 8. / 9);
+  const gcs::Skeleton_evaluation sq = gcs::evaluate_skeleton(torus.mesh, hand_made(torus.mesh, square, square_edges));
+  BOOST_TEST(sq.fraction_nodes_inside == 1.);
+  BOOST_TEST(sq.fraction_edges_inside == 0.);
 }
 
 // The module takes MCF's Skeleton type and ours, on Surface_mesh and Polyhedron_3.

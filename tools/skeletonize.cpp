@@ -593,6 +593,7 @@ std::string evaluation_json(const gcs::Skeleton_evaluation& e)
     << ", \"mesh_components\": " << e.mesh_components << ", \"closed_mesh_components\": " << e.closed_mesh_components
     << ", \"mesh_genus\": " << e.mesh_genus << ", \"topology_matches\": " << json_bool(e.topology_matches)
     << ", \"fraction_nodes_inside\": " << json_number(e.fraction_nodes_inside)
+    << ", \"fraction_edges_inside\": " << json_number(e.fraction_edges_inside)
     << ", \"fraction_vertices_mapped\": " << json_number(e.fraction_vertices_mapped)
     << ", \"reliability_own_node\": " << json_number(e.reliability_own_node)
     << ", \"reliability_any_node\": " << json_number(e.reliability_any_node)
@@ -710,7 +711,8 @@ int main(int argc, char** argv)
               << run.iterations << " iterations, " << run.seconds << " s\n";
     if(!opt.json && opt.evaluate)
       std::cerr << "skeletonize: evaluation: " << evaluation.leaves << " leaves, nodes inside "
-                << json_number(evaluation.fraction_nodes_inside) << ", reliability "
+                << json_number(evaluation.fraction_nodes_inside) << ", edges inside "
+                << json_number(evaluation.fraction_edges_inside) << ", reliability "
                 << json_number(evaluation.reliability_own_node) << ", centredness mean "
                 << json_number(evaluation.centredness_mean) << ", topology "
                 << (evaluation.topology_matches ? "matches" : "does not match") << "\n";

@@ -106,6 +106,7 @@ struct Skeleton_evaluation
   /// unused (lies in a skeleton component that no mesh component maps to).
   bool topology_matches = false;
   double fraction_nodes_inside = 0;     ///< nodes strictly inside the mesh; NaN when the mesh is not closed
+  double fraction_edges_inside = 0;     ///< edges with both nodes inside, meeting no face; NaN when not closed
   double fraction_vertices_mapped = 0;  ///< mesh vertices listed in exactly one node's `vertices`
   double reliability_own_node = 0;      ///< mesh vertices visible from their own node; NaN when not closed
   double reliability_any_node = 0;      ///< mesh vertices visible from some near node; NaN when not closed
@@ -410,6 +411,10 @@ descriptors.
   skeleton component is the image of a mesh component (no node is unused).
 - `fraction_nodes_inside`: the fraction of nodes strictly inside the mesh (`Side_of_triangle_mesh`
   gives `ON_BOUNDED_SIDE`). NaN when the mesh is not closed.
+- `fraction_edges_inside`: the fraction of edges whose two nodes are strictly inside and whose
+  segment meets no face (`AABB_tree::do_intersect()`): an edge that leaves the shape (across a
+  bend's outer side, a loop's hole, the gap between two fingers) counts as not inside. NaN when the
+  mesh is not closed.
 - `fraction_vertices_mapped`: the fraction of mesh vertices listed in the `vertices` of exactly
   one node.
 - *Visibility*, a strict version of the reliability of Jiang et al.: a vertex `v` at `p_v` is
@@ -669,7 +674,8 @@ Skeleton_evaluation evaluate_skeleton(const TriangleMesh& tm, const Skeleton& sk
   }
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  ev_result.fraction_nodes_inside = ev_result.reliability_own_node = ev_result.reliability_any_node = nan;
+  ev_result.fraction_nodes_inside = ev_result.fraction_edges_inside = ev_result.reliability_own_node =
+    ev_result.reliability_any_node = nan;
   if(nf == 0) return ev_result;
 
   using Primitive = CGAL::AABB_face_graph_triangle_primitive<TriangleMesh, VPM>;
@@ -689,6 +695,14 @@ Skeleton_evaluation evaluate_skeleton(const TriangleMesh& tm, const Skeleton& sk
       inside_count += inside[n];
     }
     ev_result.fraction_nodes_inside = nn ? double(inside_count) / double(nn) : 0.;
+    std::size_t edges_inside = 0;
+    for(auto e : CGAL::make_range(boost::edges(skeleton)))
+    {
+      const std::size_t a = std::size_t(boost::source(e, skeleton)), b = std::size_t(boost::target(e, skeleton));
+      edges_inside += inside[a] && inside[b] &&
+                      (node_point[a] == node_point[b] || !tree.do_intersect(Segment(node_point[a], node_point[b])));
+    }
+    ev_result.fraction_edges_inside = ev_result.edges ? double(edges_inside) / double(ev_result.edges) : 0.;
 
     const auto orientation = gt.orientation_3_object();
     std::vector<face_descriptor> hits;
