@@ -687,8 +687,8 @@ enum Column
 
 const char* const column_titles[NUMBER_OF_COLUMNS] = {
   "set", "input", "vertices", "genus", "method", "time (s)", "nodes", "cycle rank", "topology ok",
-  "nodes inside", "edges inside", "vertices mapped", "reliability own node", "reliability any node", "centredness mean",
-  "node error mean", "node error p95", "node error max", "recall", "precision", "leaves (skeleton / truth)",
+  "nodes inside", "edges inside", "vertices mapped", "reliability own node", "reliability any node",
+  "centredness mean", "node error mean", "node error p95", "node error max", "recall", "precision", "leaves (skeleton / truth)",
   "topology unchanged", "Hausdorff / diagonal", "notes"};
 
 using Row = std::vector<std::string>;
@@ -1103,8 +1103,8 @@ std::string column_notes()
   return "Columns: *genus* from the mesh (sum over components, border loops capped; `evaluate_skeleton`). "
          "*cycle rank* = edges − nodes + components of the skeleton. *topology ok*: `topology_matches` "
          "(one skeleton component per mesh component, of cycle rank = its genus, no unused node). *nodes inside*, "
-         "*edges inside* (both nodes inside, the segment meeting no face), *vertices mapped*, *reliability* (vertices visible from their own node / from one of the 16 nearest "
-         "nodes) are fractions, rounded down (1.0000 means all); n/a on open meshes. *centredness mean*: 0 is "
+         "*edges inside* (both nodes inside, the segment meeting no face), *vertices mapped*, *reliability* "
+         "(vertices visible from their own node / from one of the 16 nearest nodes) are fractions, rounded down (1.0000 means all); n/a on open meshes. *centredness mean*: 0 is "
          "centred. *node error*: distance to the true curve / local radius (generated shapes, and copies of "
          "them, against the clean shape's truth). *recall* / *precision*: the fraction of the true curve within "
          "one radius of the skeleton / of the skeleton within one radius of the true curve. *topology unchanged*: "

@@ -30,9 +30,9 @@
 /// (nothing is touched, so nothing is counted as memory in use) and asks the
 /// kernel to back that range with huge pages. Freed memory stays in the heap,
 /// to be reused rather than given back and faulted in again. Returns whether
-/// the range was marked; where it was not (another system, another allocator,
-/// a limit on address space), allocation is as before and nothing else
-/// changes.
+/// the range was marked. Where it was not (a limit on address space, THP
+/// disabled in the kernel) the heap keeps small pages, with the allocator
+/// settings above; on other systems or C libraries nothing is done.
 inline bool back_heap_with_huge_pages(std::size_t reserve = std::size_t(1) << 30)
 {
 #if defined(__linux__) && defined(__GLIBC__) && defined(MADV_HUGEPAGE)
