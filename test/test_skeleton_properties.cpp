@@ -279,8 +279,8 @@ BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
 // a bend, across a ladder's corner): on loops_7 one of 70 edges did
 // (precision 0.9953), before
 // subdivide_edges_near_surface() split such edges too, with a node climbed
-// from just inside the surface below the edge (the same tests and cluster
-// as for an edge that cuts a corner).
+// from just inside the surface below the edge (the tests and cluster of an
+// edge that cuts a corner, but the node's distance to the edge).
 BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
 {
   gcs_test::Shape s = catalogue_shape("loops_7");
