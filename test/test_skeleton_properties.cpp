@@ -291,6 +291,40 @@ BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
   BOOST_TEST(e.precision >= 0.99);
 }
 
+// The outside of a bend can hold a local maximum of the slicing's
+// distance, kept as an end: its rings are small, so it is long in local
+// radii, but it sticks out of the bend's ball by less than its radius and
+// its node lies near the surface. On loops_1 a leaf at the corner the fronts
+// reach first (node error mean 0.100, p95 0.783), on loops_3 one too (mean
+// 0.053, max 0.796), on tube_junction_4 remeshed at half its edge length a
+// fifth leaf on the outside of the bend between two arms (p95 0.878), before
+// join_bend_ends() joined such ends to their junction once the nodes were
+// placed (the junction's node, climbed to the bend's medial point, stays).
+BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
+{
+  for(const char* name : {"loops_1", "loops_3", "tube_junction_4"})
+  {
+    gcs_test::Shape s = catalogue_shape(name);
+    if(std::string(name) == "tube_junction_4")
+    {
+      const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
+      CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(s.mesh), 0.5 * mean_edge, s.mesh,
+                                                         CGAL::parameters::number_of_iterations(3));
+      s.mesh.collect_garbage();
+    }
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+      BOOST_TEST(e.node_error_mean <= 0.06);
+      BOOST_TEST(e.node_error_p95 <= 0.20);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -38,7 +38,9 @@
 //     short arm's end, the centre of its cap's inscribed ball); a
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches, or, if some of its edges leave the shape from there,
-//     moves where it sees all its neighbours; last, an edge that passes
+//     moves where it sees all its neighbours; an end on a junction that
+//     sticks out of it by less than its radius, with a shallow node (the
+//     outside of a bend), then joins the junction; last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
 //     own, and so does an edge that leaves the shape, the climb starting
@@ -202,6 +204,7 @@ public:
     }
     place_junctions_in_sight(out);
     centre_on_cross_sections(out, 1, true);
+    for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
     subdivide_edges_near_surface(
       g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
       [this](const double* p, double* q) {
@@ -397,16 +400,20 @@ private:
   }
 
   /// Relabels the pieces by the classes of `uf` (numbered in order of their
-  /// smallest piece) and rebuilds the adjacency.
-  void join(Union_find& uf)
+  /// smallest piece) and rebuilds the adjacency. Returns the new label of
+  /// every old piece.
+  std::vector<Index> join(Union_find& uf)
   {
     std::vector<Index> id(k_, no_index);
     std::size_t next = 0;
     for(Index c = 0; c < k_; ++c)
       if(id[uf.find(c)] == no_index) id[uf.find(c)] = Index(next++);
     for(Index& l : label_) l = id[uf.find(l)];
+    std::vector<Index> of_piece(k_);
+    for(Index c = 0; c < k_; ++c) of_piece[c] = id[uf.find(c)];
     k_ = next;
     adjacency();
+    return of_piece;
   }
 
   std::vector<double> rms_radius()
@@ -889,6 +896,48 @@ private:
     return true;
   }
 
+  /// The outside of a bend (a ladder's corner) can hold a local maximum of
+  /// the distance, an end that prune_short_ends() keeps: the rings round the
+  /// outer corner are small, so it is long in local radii, and its tip,
+  /// there, is no bend's by End_protrusion (it sticks out of the junction's
+  /// ball by less than a radius). Once the nodes are placed, such an end
+  /// whose node lies less than half the end's radius deep (or outside)
+  /// joins the junction it hangs from, whose node stays where it is: the
+  /// medial point of the bend, climbed to. Ring nodes would be placed on
+  /// cross-sections, which a bend does not have. One end per junction and
+  /// round. Returns whether any joined.
+  bool join_bend_ends(Refined_skeleton& out)
+  {
+    const End_protrusion protruding(*this, &out);
+    Union_find uf(k_);
+    std::vector<char> taken(k_, 0), gone(k_, 0);  // gone: an end that joins
+    std::size_t joined = 0;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) != 1) continue;
+      const Index b = *adj_begin(c);
+      if(degree(b) < 3 || taken[b]) continue;
+      double J[3], r_arm;
+      Index tip;
+      const double sticks_out = protruding.of(c, J, r_arm, tip);
+      if(!(sticks_out >= 0 && sticks_out < 1.0)) continue;
+      if(inside(out.point(c)) && depth(out.point(c)) >= 0.5 * r_arm) continue;
+      uf.unite(b, c);
+      taken[b] = gone[c] = 1;
+      ++joined;
+    }
+    if(joined == 0) return false;
+    const std::vector<double> old_xyz = out.xyz;
+    const std::vector<Index> id = join(uf);
+    out.xyz.assign(3 * k_, 0.);
+    for(Index c = 0; c < id.size(); ++c)
+      if(!gone[c])
+        for(int j = 0; j < 3; ++j) out.xyz[3 * std::size_t(id[c]) + j] = old_xyz[3 * std::size_t(c) + j];
+    out.vertex_node = label_;
+    set_edges(out);
+    return true;
+  }
+
   /// The end piece of a short arm can be an oblique patch of its cap, whose
   /// level curve's centre lies near the surface: such an end's node moves to
   /// the centre of the cap (End_protrusion::cap_centre()).
@@ -1366,10 +1415,17 @@ private:
     for(Index c = 0; c < k_; ++c)
       for(int j = 0; j < 3; ++j)
         out.xyz[3 * c + j] = w[c] > 0 ? s1[3 * c + j] / w[c] : vc[3 * c + j] / vw[c];
+    set_edges(out);
+    return out;
+  }
+
+  /// The skeleton's edges: the pieces' adjacency.
+  void set_edges(Refined_skeleton& out) const
+  {
+    out.edges.clear();
     for(Index c = 0; c < k_; ++c)
       for(const Index* pb = adj_begin(c); pb != adj_end(c); ++pb)
         if(*pb > c) out.edges.push_back({c, *pb});
-    return out;
   }
 
   /// Level curves of a distance lean on a bend (the inner side is shorter),
