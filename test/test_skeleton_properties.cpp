@@ -293,19 +293,20 @@ BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
 
 // The outside of a bend can hold a local maximum of the slicing's
 // distance, kept as an end: its rings are small, so it is long in local
-// radii, but it sticks out of the bend's ball by less than its radius and
-// its node lies near the surface. On loops_1 a leaf at the corner the fronts
-// reach first (node error mean 0.100, p95 0.783), on loops_3 one too (mean
-// 0.053, max 0.796), on tube_junction_4 remeshed at half its edge length a
-// fifth leaf on the outside of the bend between two arms (p95 0.878), before
+// radii, but it sticks out of the bend's ball by less than its radius. On
+// loops_1 a leaf at the corner the fronts reach first (node error mean
+// 0.100, p95 0.783), on loops_3 one (max 0.796), on loops_7 two (p95 0.216),
+// on loops_2 remeshed at half its edge length one (p95 0.406), before
 // join_bend_ends() joined such ends to their junction once the nodes were
 // placed (the junction's node, climbed to the bend's medial point, stays).
 BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
 {
-  for(const char* name : {"loops_1", "loops_3", "tube_junction_4"})
+  for(const char* name : {"loops_1", "loops_3", "loops_7", "loops_2 remeshed"})
   {
-    gcs_test::Shape s = catalogue_shape(name);
-    if(std::string(name) == "tube_junction_4")
+    const std::string shape_name(name);
+    const bool remeshed = shape_name == "loops_2 remeshed";
+    gcs_test::Shape s = catalogue_shape(remeshed ? "loops_2" : shape_name);
+    if(remeshed)
     {
       const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
       CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(s.mesh), 0.5 * mean_edge, s.mesh,

@@ -39,8 +39,8 @@
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches, or, if some of its edges leave the shape from there,
 //     moves where it sees all its neighbours; an end on a junction that
-//     sticks out of it by less than its radius, with a shallow node (the
-//     outside of a bend), then joins the junction; last, an edge that passes
+//     sticks out of it by less than its radius (the outside of a bend) then
+//     joins the junction; last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
 //     own, and so does an edge that leaves the shape, the climb starting
@@ -898,14 +898,15 @@ private:
 
   /// The outside of a bend (a ladder's corner) can hold a local maximum of
   /// the distance, an end that prune_short_ends() keeps: the rings round the
-  /// outer corner are small, so it is long in local radii, and its tip,
-  /// there, is no bend's by End_protrusion (it sticks out of the junction's
-  /// ball by less than a radius). Once the nodes are placed, such an end
-  /// whose node lies less than half the end's radius deep (or outside)
-  /// joins the junction it hangs from, whose node stays where it is: the
-  /// medial point of the bend, climbed to. Ring nodes would be placed on
-  /// cross-sections, which a bend does not have. One end per junction and
-  /// round. Returns whether any joined.
+  /// outer corner are small, so it is long in local radii, while its tip
+  /// sticks out of the junction's balls by less than its own radius (the
+  /// bend test there runs only for tips a radius or more out). Once the
+  /// nodes are placed, such an end joins the junction it hangs from, whose
+  /// node stays where it is: the medial point of the bend, climbed to
+  /// (joined earlier, the piece would be a ring, its node centred on a
+  /// section, which a bend does not have). Whatever its node's depth: on the
+  /// ladders that node is often as deep as the bend (loops_7). One end per
+  /// junction and round. Returns whether any joined.
   bool join_bend_ends(Refined_skeleton& out)
   {
     const End_protrusion protruding(*this, &out);
@@ -921,7 +922,6 @@ private:
       Index tip;
       const double sticks_out = protruding.of(c, J, r_arm, tip);
       if(!(sticks_out >= 0 && sticks_out < 1.0)) continue;
-      if(inside(out.point(c)) && depth(out.point(c)) >= 0.5 * r_arm) continue;
       uf.unite(b, c);
       taken[b] = gone[c] = 1;
       ++joined;
