@@ -151,6 +151,17 @@ gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
   const Result r = skeletonize(s.mesh);
   return against_truth(s, r.skeleton);
 }
+/// The ground-truth targets: node error mean at most 6% and 95th
+/// percentile at most 20% of the local radius, recall and precision at
+/// least 0.99; with `leaves`, as many leaves as the truth.
+void check_truth_targets(const gcs::Ground_truth_evaluation& e, bool leaves = true)
+{
+  if(leaves) BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+  BOOST_TEST(e.recall >= 0.99);
+  BOOST_TEST(e.precision >= 0.99);
+  BOOST_TEST(e.node_error_mean <= 0.06);
+  BOOST_TEST(e.node_error_p95 <= 0.20);
+}
 } // namespace
 
 BOOST_AUTO_TEST_CASE(whole_catalogue)
@@ -171,14 +182,7 @@ BOOST_AUTO_TEST_CASE(tubes_without_junctions)
   for(const char* name : {"capsule", "torus", "curved_tube", "tapered_tube", "tapered_curved_tube", "trefoil_knot"})
   {
     const gcs::Ground_truth_evaluation e = skeletonize_against_truth(name);
-    BOOST_TEST_CONTEXT(name)
-    {
-      BOOST_TEST(e.node_error_mean <= 0.06);
-      BOOST_TEST(e.node_error_p95 <= 0.20);
-      BOOST_TEST(e.recall >= 0.99);
-      BOOST_TEST(e.precision >= 0.99);
-      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-    }
+    BOOST_TEST_CONTEXT(name) { check_truth_targets(e); }
   }
 }
 
@@ -197,14 +201,7 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
                           "uneven_junction_3", "uneven_junction_4", "uneven_junction_5", "uneven_junction_6"})
   {
     const gcs::Ground_truth_evaluation e = skeletonize_against_truth(name);
-    BOOST_TEST_CONTEXT(name)
-    {
-      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-      BOOST_TEST(e.recall >= 0.99);
-      BOOST_TEST(e.precision >= 0.99);
-      BOOST_TEST(e.node_error_mean <= 0.06);
-      BOOST_TEST(e.node_error_p95 <= 0.20);
-    }
+    BOOST_TEST_CONTEXT(name) { check_truth_targets(e); }
   }
 }
 
@@ -238,12 +235,7 @@ BOOST_AUTO_TEST_CASE(edges_do_not_cut_corners)
 {
   gcs_test::Shape s = catalogue_shape("loops_2");
   const Result r = check_closed_shape(s.name, s.mesh, s.genus);
-  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-  BOOST_TEST(e.recall >= 0.99);
-  BOOST_TEST(e.precision >= 0.99);
-  BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-  BOOST_TEST(e.node_error_mean <= 0.06);
-  BOOST_TEST(e.node_error_p95 <= 0.20);
+  check_truth_targets(against_truth(s, r.skeleton));
 }
 
 // A ladder's rung whose two ends the distance reaches together lies in one
@@ -267,10 +259,7 @@ BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
     BOOST_TEST_CONTEXT(name)
     {
       BOOST_TEST(gcs_test::edges_leaving(s.mesh, r.skeleton) == 0u);
-      BOOST_TEST(e.recall >= 0.99);
-      BOOST_TEST(e.precision >= 0.99);
-      BOOST_TEST(e.node_error_mean <= 0.06);
-      BOOST_TEST(e.node_error_p95 <= 0.20);
+      check_truth_targets(e, false);
     }
   }
 }
@@ -315,14 +304,7 @@ BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
     }
     const Result r = check_closed_shape(s.name, s.mesh, s.genus);
     const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-    BOOST_TEST_CONTEXT(name)
-    {
-      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-      BOOST_TEST(e.recall >= 0.99);
-      BOOST_TEST(e.precision >= 0.99);
-      BOOST_TEST(e.node_error_mean <= 0.06);
-      BOOST_TEST(e.node_error_p95 <= 0.20);
-    }
+    BOOST_TEST_CONTEXT(name) { check_truth_targets(e); }
   }
 }
 
