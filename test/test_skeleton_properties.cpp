@@ -151,6 +151,7 @@ gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
   const Result r = skeletonize(s.mesh);
   return against_truth(s, r.skeleton);
 }
+
 /// The ground-truth targets: node error mean at most 6% and 95th
 /// percentile at most 20% of the local radius, recall and precision at
 /// least 0.99; with `leaves`, as many leaves as the truth.
