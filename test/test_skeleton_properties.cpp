@@ -206,21 +206,31 @@ BOOST_AUTO_TEST_CASE(star_junctions_keep_their_arms)
   }
 }
 
-// Noise a hundredth of an edge long must not cost an arm. On
-// uneven_junction_5 it lifts the stub's tip just above a band boundary,
+// Noise of a hundredth or two of an edge must not cost an arm. On
+// uneven_junction_5 1% lifts the stub's tip just above a band boundary,
 // where it made an end piece of two vertices that was taken for a bump
 // (4 leaves of 5, recall 0.956, before split_tips() grew such a sliver's cap).
+// On tube_junction_5 2% leaves the short arm's end without a cap centre,
+// so its radius is the junction's, carried into the arm, and it stuck out by
+// less than that radius: join_bend_ends() took it for the outside of a bend
+// (4 leaves of 5, recall 0.909) before it asked for the cap's centre.
 BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
 {
-  gcs_test::Shape s = catalogue_shape("uneven_junction_5");
-  const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
-  CGAL::Polygon_mesh_processing::random_perturbation(s.mesh, 0.01 * mean_edge,
-                                                      CGAL::parameters::random_seed(1).do_project(false));
-  const Result r = check_closed_shape(s.name + " with 1% noise", s.mesh, s.genus);
-  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
-  BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
-  BOOST_TEST(e.recall >= 0.99);
-  BOOST_TEST(e.precision >= 0.99);
+  for(const auto& shape_and_noise : {std::make_pair("uneven_junction_5", 0.01), std::make_pair("tube_junction_5", 0.02)})
+  {
+    gcs_test::Shape s = catalogue_shape(shape_and_noise.first);
+    const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
+    CGAL::Polygon_mesh_processing::random_perturbation(s.mesh, shape_and_noise.second * mean_edge,
+                                                        CGAL::parameters::random_seed(1).do_project(false));
+    const Result r = check_closed_shape(s.name + " with noise", s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST_CONTEXT(shape_and_noise.first)
+    {
+      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+    }
+  }
 }
 
 // Where a ladder's rung meets its rail, the slicing's pieces lean across

@@ -635,10 +635,12 @@ private:
     }
     /// Also gives the junction's centre, the end's radius and its tip.
     /// With `bend`, also whether the end is the outside of a bend rather
-    /// than an arm (see below).
-    double of(Index c, double J[3], double& r_arm, Index& tip, bool* bend = nullptr) const
+    /// than an arm (see below); with `has_cap`, whether the centre of the
+    /// end's cap was found (else its radius is the wider one).
+    double of(Index c, double J[3], double& r_arm, Index& tip, bool* bend = nullptr, bool* has_cap_out = nullptr) const
     {
       if(bend) *bend = false;
+      if(has_cap_out) *has_cap_out = false;
       const Index b = *s_.adj_begin(c);
       // One or two vertices (a spike, the corner of a sliver) are no cap,
       // whatever their radius says.
@@ -662,6 +664,7 @@ private:
       // junction. They only bound the radius of a tongue, below.
       double X[3];
       const bool has_cap = cap_centre(c, t, J, r_arm, X);
+      if(has_cap_out) *has_cap_out = has_cap;
       if(has_cap) r_wide = std::max(r_wide, s_.depth(X));
       r_arm = has_cap ? s_.depth(X) : r_wide;
       if(out < r_arm) return out / r_arm;
@@ -905,8 +908,12 @@ private:
   /// node stays where it is: the medial point of the bend, climbed to
   /// (joined earlier, the piece would be a ring, its node centred on a
   /// section, which a bend does not have). Whatever its node's depth: on the
-  /// ladders that node is often as deep as the bend (loops_7). One end per
-  /// junction and round. Returns whether any joined.
+  /// ladders that node is often as deep as the bend (loops_7). Only an end
+  /// whose cap's centre is found (a bend's is the bend's medial point): without
+  /// it, the end's radius is the widest of its local radii, which a short arm
+  /// can carry from the junction, and a real arm sticks out by less than that
+  /// (tube_junction_5 with 2% noise). One end per junction and round.
+  /// Returns whether any joined.
   bool join_bend_ends(Refined_skeleton& out)
   {
     const End_protrusion protruding(*this, &out);
@@ -920,8 +927,9 @@ private:
       if(degree(b) < 3 || taken[b]) continue;
       double J[3], r_arm;
       Index tip;
-      const double sticks_out = protruding.of(c, J, r_arm, tip);
-      if(!(sticks_out >= 0 && sticks_out < 1.0)) continue;
+      bool has_cap = false;
+      const double sticks_out = protruding.of(c, J, r_arm, tip, nullptr, &has_cap);
+      if(!has_cap || !(sticks_out >= 0 && sticks_out < 1.0)) continue;
       uf.unite(b, c);
       taken[b] = gone[c] = 1;
       ++joined;
