@@ -1096,6 +1096,7 @@ BOOST_AUTO_TEST_CASE(union_test_agrees_with_region_test)
         }
       }
       const gcs::internal::Cluster_summaries fresh(g, label, k);
+      gcs::internal::Cluster_summaries one_by_one(k);  // as merge_blocked_triangles() makes them
       for(Index c = 0; c < k; ++c)
       {
         if(members[c].empty()) continue;
@@ -1104,6 +1105,14 @@ BOOST_AUTO_TEST_CASE(union_test_agrees_with_region_test)
         std::vector<Index> kept = summaries.boundary[c];
         std::sort(kept.begin(), kept.end());
         BOOST_TEST(kept == fresh.boundary[c]);
+        std::vector<Index> sorted_members = members[c];
+        std::sort(sorted_members.begin(), sorted_members.end());
+        BOOST_TEST(!one_by_one.known[c]);
+        one_by_one.summarise(g, label, c, sorted_members.data(), sorted_members.data() + sorted_members.size());
+        BOOST_TEST(one_by_one.known[c]);
+        BOOST_TEST(one_by_one.chi[c] == fresh.chi[c]);
+        BOOST_TEST(one_by_one.on_border[c] == fresh.on_border[c]);
+        BOOST_TEST(one_by_one.boundary[c] == fresh.boundary[c]);
       }
     }
   }

@@ -614,11 +614,26 @@ private:
   // iteration: the surface clustering in between keeps them well shaped.
   void merge_blocked_triangles(const std::vector<char>& seed, std::vector<Index>& group, std::size_t& k) const
   {
-    std::vector<Index> label;
-    std::vector<std::vector<Index> > members;
+    // Made at the first blocked triangle: the labels after the merge of the
+    // groups, every group's vertices (order[start[c]] to order[start[c + 1]],
+    // in increasing order) and the summaries of the groups asked about. A
+    // group that absorbs another is summarised before, so the vertices of a
+    // group yet unsummarised are its own.
+    std::vector<Index> label, order, start;
     std::unique_ptr<Cluster_summaries> summaries;
+    std::vector<std::array<Index, 2> > absorbed;  // (group, absorbed group)
+    std::vector<std::array<Index, 2> > refused;   // pairs whose union failed the test since the last merge
     std::vector<Index> scratch;
     std::size_t merges = 0;
+    const auto summarise = [&](Index c) {
+      if(!summaries->known[c]) summaries->summarise(surface_, label, c, &order[start[c]], &order[start[c + 1]]);
+    };
+    // Gives group y's vertices, its own and those it absorbed, to x.
+    const auto relabel = [&](Index y, Index x, const auto& self) -> void {
+      for(Index i = start[y]; i < start[y + 1]; ++i) label[order[i]] = x;
+      for(const auto& a : absorbed)
+        if(a[0] == y) self(a[1], x, self);
+    };
     for(const auto& t : G_.inessential)
     {
       if(merges == max_blocked_merges) break;
@@ -626,9 +641,13 @@ private:
       if(label.empty())
       {
         label = merged_labels(group);
-        members.assign(k, std::vector<Index>());
-        for(Index v = 0; v < label.size(); ++v) members[label[v]].push_back(v);
-        summaries.reset(new Cluster_summaries(surface_, label, k));
+        start.assign(k + 1, 0);
+        for(Index l : label) ++start[l + 1];
+        for(std::size_t c = 0; c < k; ++c) start[c + 1] += start[c];
+        order.resize(label.size());
+        std::vector<Index> next(start.begin(), start.end() - 1);
+        for(Index v = 0; v < label.size(); ++v) order[next[label[v]]++] = v;
+        summaries.reset(new Cluster_summaries(k));
         scratch.assign(surface_.edge_ends.size(), no_index);
       }
       std::array<std::array<Index, 2>, 3> pairs = {{{t[0], t[1]}, {t[1], t[2]}, {t[0], t[2]}}};
@@ -639,11 +658,19 @@ private:
       {
         const Index x = group[pr[0]], y = group[pr[1]];
         if(x == y) break;
+        const std::array<Index, 2> key = {std::min(x, y), std::max(x, y)};
+        if(std::find(refused.begin(), refused.end(), key) != refused.end()) continue;
+        summarise(x);
+        summarise(y);
         long merged_chi = 0;
-        if(!union_is_simple(surface_, label, x, y, *summaries, scratch, merged_chi)) continue;
-        for(Index v : members[y]) label[v] = x;
-        members[x].insert(members[x].end(), members[y].begin(), members[y].end());
-        members[y].clear();
+        if(!union_is_simple(surface_, label, x, y, *summaries, scratch, merged_chi))
+        {
+          refused.push_back(key);
+          continue;
+        }
+        refused.clear();  // a merge changes the contacts the test looks at
+        relabel(y, x, relabel);
+        absorbed.push_back({x, y});
         summaries->merge(surface_, label, x, y, merged_chi);
         for(Index& gc : group) if(gc == y) gc = x;
         ++merges;

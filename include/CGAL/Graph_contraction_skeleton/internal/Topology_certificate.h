@@ -142,15 +142,50 @@ inline Region_topology region_topology(const Surface_graph& g, const std::vector
 /// the Euler characteristic of its induced subcomplex (its vertices, minus
 /// the edges and plus the faces whose ends are all in it), whether it has a
 /// vertex on a mesh border, and its boundary vertices (those with a
-/// neighbour in another cluster).
+/// neighbour in another cluster). Made for all clusters at once, or one
+/// cluster at a time where only a few are asked about (summarise()).
 struct Cluster_summaries
 {
   std::vector<long> chi;
   std::vector<char> on_border;
   std::vector<std::vector<Index> > boundary;
+  std::vector<char> known;  ///< per cluster: whether the three above are filled
+
+  /// No cluster summarised yet.
+  explicit Cluster_summaries(std::size_t k) : chi(k, 0), on_border(k, 0), boundary(k), known(k, 0) {}
+
+  /// Cluster c's summary, from its vertices [begin, end), all of them, in
+  /// time proportional to their number.
+  void summarise(const Surface_graph& g, const std::vector<Index>& label, Index c, const Index* begin,
+                 const Index* end)
+  {
+    long x = 0;
+    char border = 0;
+    std::vector<Index>& out = boundary[c];
+    out.clear();
+    for(const Index* it = begin; it != end; ++it)
+    {
+      const Index v = *it;
+      ++x;
+      if(g.link[v] != Link_kind::cycle) border = 1;
+      bool cut = false;
+      for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+        if(label[*p] != c) cut = true;
+        else if(v < *p) --x;
+      if(cut) out.push_back(v);
+      for(Index j = g.triangle_begin[v]; j < g.triangle_begin[v + 1]; ++j)
+      {
+        const auto& f = g.triangles[g.vertex_triangles[j]];
+        if(f[0] == v && label[f[1]] == c && label[f[2]] == c) ++x;  // counted from its first corner
+      }
+    }
+    chi[c] = x;
+    on_border[c] = border;
+    known[c] = 1;
+  }
 
   Cluster_summaries(const Surface_graph& g, const std::vector<Index>& label, std::size_t k)
-    : chi(k, 0), on_border(k, 0), boundary(k)
+    : chi(k, 0), on_border(k, 0), boundary(k), known(k, 1)
   {
     const std::size_t n = g.number_of_vertices();
     std::vector<char> is_boundary(n, 0);
