@@ -19,13 +19,16 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
+#include <CGAL/Iterator_range.h>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/global_control.h>
 #endif
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <stdexcept>
 
@@ -316,6 +319,56 @@ BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
     const Result r = check_closed_shape(s.name, s.mesh, s.genus);
     const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
     BOOST_TEST_CONTEXT(name) { check_truth_targets(e); }
+  }
+}
+
+// Where the slicing's fronts run along a tube past a junction and meet on
+// the arm that leaves it, the junction's piece lies on that arm and its
+// climb stops on the arm's axis: genus2's T's were 0.9 of a radius down the
+// middle bar, genus5's rim junctions 2.2 radii down the spokes, where three
+// of the five had no node (genus5: recall 0.955, precision 0.989, node error
+// p95 0.292), before place_junctions_where_arms_meet() moved such a node to
+// where its arms' axes meet. Every true junction (a point where three or
+// more polylines end) has a node of degree 3 or more within half its radius,
+// and every such node has a true junction within half a radius.
+BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
+{
+  for(const char* name : {"genus2", "genus5"})
+  {
+    gcs_test::Shape s = catalogue_shape(name);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    BOOST_TEST_CONTEXT(name)
+    {
+      check_truth_targets(against_truth(s, r.skeleton));
+      std::vector<std::pair<gcs_test::K::Point_3, double> > ends;  // every polyline's two ends, with their radii
+      for(const auto& p : s.skeleton)
+      {
+        ends.push_back({p.points.front(), p.radius.front()});
+        ends.push_back({p.points.back(), p.radius.back()});
+      }
+      std::vector<std::pair<gcs_test::K::Point_3, double> > junctions;
+      for(const auto& e : ends)
+        if(std::count_if(ends.begin(), ends.end(), [&](const auto& f) { return f.first == e.first; }) >= 3 &&
+           std::none_of(junctions.begin(), junctions.end(), [&](const auto& j) { return j.first == e.first; }))
+          junctions.push_back(e);
+      BOOST_TEST(junctions.size() == (std::string(name) == "genus2" ? 2u : 6u));
+      std::vector<gcs_test::K::Point_3> nodes;
+      for(auto v : CGAL::make_range(vertices(r.skeleton)))
+        if(degree(v, r.skeleton) >= 3) nodes.push_back(r.skeleton[v].point);
+      for(const auto& j : junctions)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        for(const auto& x : nodes) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, j.first)));
+        BOOST_TEST(nearest <= 0.5 * j.second, "junction " << j.first << ": nearest node " << nearest / j.second
+                                                          << " of its radius away");
+      }
+      for(const auto& x : nodes)
+      {
+        double nearest = std::numeric_limits<double>::infinity();
+        for(const auto& j : junctions) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, j.first)) / j.second);
+        BOOST_TEST(nearest <= 0.5, "node " << x << ": nearest junction " << nearest << " radii away");
+      }
+    }
   }
 }
 

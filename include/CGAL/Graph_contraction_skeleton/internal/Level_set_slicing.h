@@ -40,7 +40,9 @@
 //     point it reaches, or, if some of its edges leave the shape from there,
 //     moves where it sees all its neighbours; an end on a junction that
 //     sticks out of it by less than its radius (the outside of a bend) then
-//     joins the junction; last, an edge that passes
+//     joins the junction; a junction whose node stopped on one arm's axis
+//     moves to where its arms' axes meet, and the rings within its ball onto
+//     the segments from there along the arms; last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
 //     own, and so does an edge that leaves the shape, the climb starting
@@ -205,6 +207,7 @@ public:
     place_junctions_in_sight(out);
     centre_on_cross_sections(out, 1, true);
     for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
+    place_junctions_where_arms_meet(out);
     subdivide_edges_near_surface(
       g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
       [this](const double* p, double* q) {
@@ -1296,6 +1299,180 @@ private:
         for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = best[j];
     }
     out.xyz.swap(placed);
+  }
+
+  /// Where the slicing's fronts run along a tube past a junction and meet on
+  /// the arm that leaves it (a T whose bar they follow), the junction's piece
+  /// lies on that arm and its climb stops on the arm's axis, a ridge, short
+  /// of the junction (genus2's T's: 0.9 of a radius down the middle bar;
+  /// genus5's rim junctions: 2.2 radii down the spokes). The junction is
+  /// where its arms' axes meet. Each arm's axis is the line fitted to the
+  /// first four of its ring nodes between 1.2 and 6 of the junction's depths
+  /// from the node (before the next junction), if they are at least two and
+  /// within 0.15 depths of it (lines of two points, always straight, only
+  /// where fewer than two arms give lines of three points or more: the
+  /// stem between genus2's T's, with 2% noise, tilts by 8 degrees); with two
+  /// arms' lines or more, the node moves
+  /// to the point nearest to them in least squares (weighted by points - 1),
+  /// with a weak pull to the node that makes it the node's projection where
+  /// the lines are parallel (a straight bar), if that point is between 0.1
+  /// and 3 depths away, inside, no shallower than the node, within a quarter
+  /// of its depth of every line and in sight of every neighbour's node. The
+  /// scale is the neighbours' deepest node where the junction's is outside
+  /// (a level curve's centroid round a bend); half of it must be met then.
+  /// The ring nodes within two depths of a moved junction were cut across
+  /// its fillet: they go to the nearest point of the segment from the
+  /// junction to the arm's first node beyond, unless that is within half a
+  /// depth of the junction (a node behind it, on the arm it sat on).
+  void place_junctions_where_arms_meet(Refined_skeleton& out) const
+  {
+    std::vector<double> placed(out.xyz);
+    std::vector<Index> moved;
+    for(Index c = 0; c < k_; ++c)
+    {
+      if(degree(c) < 3) continue;
+      const double* x0 = out.point(c);
+      // The scale: the node's depth, or where it is outside (the centroid
+      // of a level curve round a bend), the deepest of its neighbours'.
+      const bool was_inside = inside(x0);
+      double d0 = was_inside ? depth(x0) : 0.;
+      if(!was_inside)
+        for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+          if(inside(out.point(*q))) d0 = std::max(d0, depth(out.point(*q)));
+      if(!(d0 > 0)) continue;
+      struct Line { double m[3], u[3], weight; };  // weight: points - 1 (two always make a line)
+      std::vector<Line> lines;
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+      {
+        std::vector<const double*> pts;
+        Index prev = c, cur = *q;
+        for(int steps = 0; steps < 64 && cur != c; ++steps)
+        {
+          const double r = length_between(out.point(cur), x0);
+          if(r > 6 * d0 || pts.size() == 4 || degree(cur) > 2) break;
+          if(r >= 1.2 * d0) pts.push_back(out.point(cur));
+          if(degree(cur) != 2) break;
+          const Index* nb = adj_begin(cur);
+          const Index next = nb[0] == prev ? nb[1] : nb[0];
+          prev = cur;
+          cur = next;
+        }
+        if(pts.size() < 2) continue;
+        Line l = {{0, 0, 0}, {0, 0, 0}, double(pts.size() - 1)};
+        for(const double* p : pts)
+          for(int j = 0; j < 3; ++j) l.m[j] += p[j] / double(pts.size());
+        double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        for(const double* p : pts)
+          for(int i = 0; i < 3; ++i)
+            for(int j = 0; j < 3; ++j) cov[i][j] += (p[i] - l.m[i]) * (p[j] - l.m[j]);
+        for(int j = 0; j < 3; ++j) l.u[j] = pts.back()[j] - pts.front()[j];
+        for(int it = 0; it < 32; ++it)  // power iteration from the chord
+        {
+          double w[3] = {0, 0, 0}, len = 0;
+          for(int i = 0; i < 3; ++i)
+            for(int j = 0; j < 3; ++j) w[i] += cov[i][j] * l.u[j];
+          for(double y : w) len += y * y;
+          len = std::sqrt(len);
+          if(!(len > 0)) break;
+          for(int j = 0; j < 3; ++j) l.u[j] = w[j] / len;
+        }
+        double len = std::sqrt(l.u[0] * l.u[0] + l.u[1] * l.u[1] + l.u[2] * l.u[2]);
+        if(!(len > 0)) continue;
+        for(double& y : l.u) y /= len;
+        bool straight = true;
+        for(const double* p : pts) straight = straight && distance_to_line(p, l.m, l.u) <= 0.15 * d0;
+        if(straight) lines.push_back(l);
+      }
+      // Two points always make a straight line: lines of two are used only
+      // where fewer than two arms give lines of three points or more.
+      if(std::count_if(lines.begin(), lines.end(), [](const Line& l) { return l.weight >= 2; }) >= 2)
+        lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Line& l) { return l.weight < 2; }), lines.end());
+      if(lines.size() < 2) continue;
+      const double pull = 0.01;
+      double A[3][3] = {{pull, 0, 0}, {0, pull, 0}, {0, 0, pull}}, b[3] = {pull * x0[0], pull * x0[1], pull * x0[2]};
+      for(const Line& l : lines)
+        for(int i = 0; i < 3; ++i)
+          for(int j = 0; j < 3; ++j)
+          {
+            const double P = l.weight * ((i == j ? 1. : 0.) - l.u[i] * l.u[j]);
+            A[i][j] += P;
+            b[i] += P * l.m[j];
+          }
+      const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
+                         A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
+                         A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
+      if(!(det > 0)) continue;  // positive definite with the pull, unless not finite
+      double y[3];
+      for(int k = 0; k < 3; ++k)
+      {
+        double M[3][3];
+        for(int i = 0; i < 3; ++i)
+          for(int j = 0; j < 3; ++j) M[i][j] = j == k ? b[i] : A[i][j];
+        y[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) / det;
+      }
+      const double shift = length_between(y, x0);
+      if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !inside(y)) continue;
+      const double dy = depth(y);
+      if(!(dy >= (was_inside ? 1. : 0.5) * d0)) continue;
+      bool meet = true;
+      for(const Line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
+      bool sees = true;
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) sees = sees && segment_inside(y, out.point(*q));
+      if(!meet || !sees) continue;
+      for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = y[j];
+      moved.push_back(c);
+    }
+    // The rings next to a moved junction, within its ball, were cut across
+    // the junction's fillet: their nodes go to the nearest points of the
+    // segment from the junction to the first node beyond (along the arm).
+    for(Index c : moved)
+    {
+      const double* y = &placed[3 * std::size_t(c)];
+      const double reach = 2 * depth(y);
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+      {
+        std::vector<Index> near;
+        Index prev = c, cur = *q;
+        while(degree(cur) == 2 && cur != c && length_between(&placed[3 * std::size_t(cur)], y) <= reach)
+        {
+          near.push_back(cur);
+          const Index* nb = adj_begin(cur);
+          const Index next = nb[0] == prev ? nb[1] : nb[0];
+          prev = cur;
+          cur = next;
+        }
+        if(near.empty() || cur == c) continue;
+        const double* z = &placed[3 * std::size_t(cur)];
+        double u[3], uu = 0;
+        for(int j = 0; j < 3; ++j)
+        {
+          u[j] = z[j] - y[j];
+          uu += u[j] * u[j];
+        }
+        if(!(uu > 0) || !segment_inside(y, z)) continue;
+        for(Index a : near)
+        {
+          double* p = &placed[3 * std::size_t(a)];
+          double t = 0;
+          for(int j = 0; j < 3; ++j) t += (p[j] - y[j]) * u[j];
+          t = std::min(1., std::max(0., t / uu));
+          // A node behind the junction (on the arm it sat on) stays.
+          if(t * std::sqrt(uu) < 0.25 * reach) continue;
+          for(int j = 0; j < 3; ++j) p[j] = y[j] + t * u[j];
+        }
+      }
+    }
+    out.xyz.swap(placed);
+  }
+
+  static double distance_to_line(const double* p, const double* m, const double* u)
+  {
+    const double w[3] = {p[0] - m[0], p[1] - m[1], p[2] - m[2]};
+    const double t = w[0] * u[0] + w[1] * u[1] + w[2] * u[2];
+    double s = 0;
+    for(int j = 0; j < 3; ++j) s += (w[j] - t * u[j]) * (w[j] - t * u[j]);
+    return std::sqrt(s);
   }
 
   /// Where a junction's node can go to see the nodes `sights`: their
