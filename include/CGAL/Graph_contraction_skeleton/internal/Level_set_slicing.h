@@ -1340,130 +1340,161 @@ private:
         for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
           if(inside(out.point(*q))) d0 = std::max(d0, depth(out.point(*q)));
       if(!(d0 > 0)) continue;
-      struct Line { double m[3], u[3], weight; };  // weight: points - 1 (two always make a line)
-      std::vector<Line> lines;
+      std::vector<Axis_line> lines;
       for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
       {
-        std::vector<const double*> pts;
-        Index prev = c, cur = *q;
-        for(int steps = 0; steps < 64 && cur != c; ++steps)
-        {
-          const double r = length_between(out.point(cur), x0);
-          if(r > 6 * d0 || pts.size() == 4 || degree(cur) > 2) break;
-          if(r >= 1.2 * d0) pts.push_back(out.point(cur));
-          if(degree(cur) != 2) break;
-          const Index* nb = adj_begin(cur);
-          const Index next = nb[0] == prev ? nb[1] : nb[0];
-          prev = cur;
-          cur = next;
-        }
-        if(pts.size() < 2) continue;
-        Line l = {{0, 0, 0}, {0, 0, 0}, double(pts.size() - 1)};
-        for(const double* p : pts)
-          for(int j = 0; j < 3; ++j) l.m[j] += p[j] / double(pts.size());
-        double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-        for(const double* p : pts)
-          for(int i = 0; i < 3; ++i)
-            for(int j = 0; j < 3; ++j) cov[i][j] += (p[i] - l.m[i]) * (p[j] - l.m[j]);
-        for(int j = 0; j < 3; ++j) l.u[j] = pts.back()[j] - pts.front()[j];
-        for(int it = 0; it < 32; ++it)  // power iteration from the chord
-        {
-          double w[3] = {0, 0, 0}, len = 0;
-          for(int i = 0; i < 3; ++i)
-            for(int j = 0; j < 3; ++j) w[i] += cov[i][j] * l.u[j];
-          for(double y : w) len += y * y;
-          len = std::sqrt(len);
-          if(!(len > 0)) break;
-          for(int j = 0; j < 3; ++j) l.u[j] = w[j] / len;
-        }
-        double len = std::sqrt(l.u[0] * l.u[0] + l.u[1] * l.u[1] + l.u[2] * l.u[2]);
-        if(!(len > 0)) continue;
-        for(double& y : l.u) y /= len;
-        bool straight = true;
-        for(const double* p : pts) straight = straight && distance_to_line(p, l.m, l.u) <= 0.15 * d0;
-        if(straight) lines.push_back(l);
+        Axis_line l;
+        if(fit_arm_axis(out, c, *q, x0, d0, l)) lines.push_back(l);
       }
       // Two points always make a straight line: lines of two are used only
       // where fewer than two arms give lines of three points or more.
-      if(std::count_if(lines.begin(), lines.end(), [](const Line& l) { return l.weight >= 2; }) >= 2)
-        lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Line& l) { return l.weight < 2; }), lines.end());
+      if(std::count_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight >= 2; }) >= 2)
+        lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight < 2; }),
+                    lines.end());
       if(lines.size() < 2) continue;
-      const double pull = 0.01;
-      double A[3][3] = {{pull, 0, 0}, {0, pull, 0}, {0, 0, pull}}, b[3] = {pull * x0[0], pull * x0[1], pull * x0[2]};
-      for(const Line& l : lines)
-        for(int i = 0; i < 3; ++i)
-          for(int j = 0; j < 3; ++j)
-          {
-            const double P = l.weight * ((i == j ? 1. : 0.) - l.u[i] * l.u[j]);
-            A[i][j] += P;
-            b[i] += P * l.m[j];
-          }
-      const double det = A[0][0] * (A[1][1] * A[2][2] - A[1][2] * A[2][1]) -
-                         A[0][1] * (A[1][0] * A[2][2] - A[1][2] * A[2][0]) +
-                         A[0][2] * (A[1][0] * A[2][1] - A[1][1] * A[2][0]);
-      if(!(det > 0)) continue;  // positive definite with the pull, unless not finite
       double y[3];
-      for(int k = 0; k < 3; ++k)
-      {
-        double M[3][3];
-        for(int i = 0; i < 3; ++i)
-          for(int j = 0; j < 3; ++j) M[i][j] = j == k ? b[i] : A[i][j];
-        y[k] = (M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-                M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0])) / det;
-      }
+      if(!nearest_point_to_lines(lines, x0, y)) continue;
       const double shift = length_between(y, x0);
       if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !inside(y)) continue;
       const double dy = depth(y);
       if(!(dy >= (was_inside ? 1. : 0.5) * d0)) continue;
       bool meet = true;
-      for(const Line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
+      for(const Axis_line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
       bool sees = true;
       for(const Index* q = adj_begin(c); q != adj_end(c); ++q) sees = sees && segment_inside(y, out.point(*q));
       if(!meet || !sees) continue;
       for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = y[j];
       moved.push_back(c);
     }
-    // The rings next to a moved junction, within its ball, were cut across
-    // the junction's fillet: their nodes go to the nearest points of the
-    // segment from the junction to the first node beyond (along the arm).
-    for(Index c : moved)
+    for(Index c : moved) straighten_rings_beside(c, placed);
+    out.xyz.swap(placed);
+  }
+
+  /// A line through point `m` along the unit `u`, of weight `weight`.
+  struct Axis_line
+  {
+    double m[3], u[3], weight;
+  };
+
+  /// The axis of the arm that leaves junction `c` through its neighbour
+  /// `first`: the line fitted (principal direction) to the arm's first four
+  /// ring nodes between 1.2 and 6 times `d0` from `x0`, before the next
+  /// junction, weighted by their number minus one. False where they are
+  /// fewer than two or not all within 0.15 `d0` of the line.
+  bool fit_arm_axis(const Refined_skeleton& out, Index c, Index first, const double* x0, double d0,
+                    Axis_line& l) const
+  {
+    std::vector<const double*> pts;
+    Index prev = c, cur = first;
+    for(int steps = 0; steps < 64 && cur != c; ++steps)
     {
-      const double* y = &placed[3 * std::size_t(c)];
-      const double reach = 2 * depth(y);
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-      {
-        std::vector<Index> near;
-        Index prev = c, cur = *q;
-        while(degree(cur) == 2 && cur != c && length_between(&placed[3 * std::size_t(cur)], y) <= reach)
-        {
-          near.push_back(cur);
-          const Index* nb = adj_begin(cur);
-          const Index next = nb[0] == prev ? nb[1] : nb[0];
-          prev = cur;
-          cur = next;
-        }
-        if(near.empty() || cur == c) continue;
-        const double* z = &placed[3 * std::size_t(cur)];
-        double u[3], uu = 0;
+      const double r = length_between(out.point(cur), x0);
+      if(r > 6 * d0 || pts.size() == 4 || degree(cur) > 2) break;
+      if(r >= 1.2 * d0) pts.push_back(out.point(cur));
+      if(degree(cur) != 2) break;
+      const Index* nb = adj_begin(cur);
+      const Index next = nb[0] == prev ? nb[1] : nb[0];
+      prev = cur;
+      cur = next;
+    }
+    if(pts.size() < 2) return false;
+    l = {{0, 0, 0}, {0, 0, 0}, double(pts.size() - 1)};
+    for(const double* p : pts)
+      for(int j = 0; j < 3; ++j) l.m[j] += p[j] / double(pts.size());
+    double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+    for(const double* p : pts)
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j) cov[i][j] += (p[i] - l.m[i]) * (p[j] - l.m[j]);
+    for(int j = 0; j < 3; ++j) l.u[j] = pts.back()[j] - pts.front()[j];
+    for(int it = 0; it < 32; ++it)  // power iteration from the chord
+    {
+      double w[3] = {0, 0, 0}, len = 0;
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j) w[i] += cov[i][j] * l.u[j];
+      for(double y : w) len += y * y;
+      len = std::sqrt(len);
+      if(!(len > 0)) break;
+      for(int j = 0; j < 3; ++j) l.u[j] = w[j] / len;
+    }
+    const double len = std::sqrt(l.u[0] * l.u[0] + l.u[1] * l.u[1] + l.u[2] * l.u[2]);
+    if(!(len > 0)) return false;
+    for(double& y : l.u) y /= len;
+    for(const double* p : pts)
+      if(!(distance_to_line(p, l.m, l.u) <= 0.15 * d0)) return false;
+    return true;
+  }
+
+  /// The point `y` nearest to `lines` in weighted least squares, with a
+  /// weak pull to `x0` (which makes it x0's projection on parallel lines).
+  /// False if the system is not definite (not finite input).
+  static bool nearest_point_to_lines(const std::vector<Axis_line>& lines, const double* x0, double y[3])
+  {
+    const double pull = 0.01;
+    double A[3][3] = {{pull, 0, 0}, {0, pull, 0}, {0, 0, pull}}, b[3] = {pull * x0[0], pull * x0[1], pull * x0[2]};
+    for(const Axis_line& l : lines)
+      for(int i = 0; i < 3; ++i)
         for(int j = 0; j < 3; ++j)
         {
-          u[j] = z[j] - y[j];
-          uu += u[j] * u[j];
+          const double P = l.weight * ((i == j ? 1. : 0.) - l.u[i] * l.u[j]);
+          A[i][j] += P;
+          b[i] += P * l.m[j];
         }
-        if(!(uu > 0) || !segment_inside(y, z)) continue;
-        for(Index a : near)
-        {
-          double* p = &placed[3 * std::size_t(a)];
-          double t = 0;
-          for(int j = 0; j < 3; ++j) t += (p[j] - y[j]) * u[j];
-          t = std::min(1., std::max(0., t / uu));
-          // A node behind the junction (on the arm it sat on) stays.
-          if(t * std::sqrt(uu) < 0.25 * reach) continue;
-          for(int j = 0; j < 3; ++j) p[j] = y[j] + t * u[j];
-        }
+    const auto det3 = [](const double M[3][3]) {
+      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
+             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
+    };
+    const double det = det3(A);
+    if(!(det > 0)) return false;
+    for(int k = 0; k < 3; ++k)  // Cramer's rule
+    {
+      double M[3][3];
+      for(int i = 0; i < 3; ++i)
+        for(int j = 0; j < 3; ++j) M[i][j] = j == k ? b[i] : A[i][j];
+      y[k] = det3(M) / det;
+    }
+    return true;
+  }
+
+  /// The ring nodes within two depths of junction `c`, just moved to
+  /// `placed`, were cut across its fillet: along each arm, they go to the
+  /// nearest point of the segment from the junction to the arm's first node
+  /// beyond, unless that is within half a depth of the junction (a node
+  /// behind it, on the arm it sat on), if that segment is inside.
+  void straighten_rings_beside(Index c, std::vector<double>& placed) const
+  {
+    const double* y = &placed[3 * std::size_t(c)];
+    const double reach = 2 * depth(y);
+    for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+    {
+      std::vector<Index> near;
+      Index prev = c, cur = *q;
+      while(degree(cur) == 2 && cur != c && length_between(&placed[3 * std::size_t(cur)], y) <= reach)
+      {
+        near.push_back(cur);
+        const Index* nb = adj_begin(cur);
+        const Index next = nb[0] == prev ? nb[1] : nb[0];
+        prev = cur;
+        cur = next;
+      }
+      if(near.empty() || cur == c) continue;
+      const double* z = &placed[3 * std::size_t(cur)];
+      double u[3], uu = 0;
+      for(int j = 0; j < 3; ++j)
+      {
+        u[j] = z[j] - y[j];
+        uu += u[j] * u[j];
+      }
+      if(!(uu > 0) || !segment_inside(y, z)) continue;
+      for(Index a : near)
+      {
+        double* p = &placed[3 * std::size_t(a)];
+        double t = 0;
+        for(int j = 0; j < 3; ++j) t += (p[j] - y[j]) * u[j];
+        t = std::min(1., std::max(0., t / uu));
+        if(t * std::sqrt(uu) < 0.25 * reach) continue;
+        for(int j = 0; j < 3; ++j) p[j] = y[j] + t * u[j];
       }
     }
-    out.xyz.swap(placed);
   }
 
   static double distance_to_line(const double* p, const double* m, const double* u)
