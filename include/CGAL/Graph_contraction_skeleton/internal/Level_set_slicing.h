@@ -324,7 +324,7 @@ private:
         {
           seen[cur] = 1;
           side[dir].push_back(cur);
-          const Index next = adj_begin(cur)[0] == prev ? adj_begin(cur)[1] : adj_begin(cur)[0];
+          const Index next = next_on_chain(cur, prev);
           prev = cur;
           cur = next;
         }
@@ -515,6 +515,12 @@ private:
     for(std::size_t c = 0; c < k_; ++c) adj_begin_[c + 1] += adj_begin_[c];
   }
   std::size_t degree(Index c) const { return adj_begin_[c + 1] - adj_begin_[c]; }
+  /// Along a chain of rings: the neighbour of ring `c` (two neighbours)
+  /// other than `from`.
+  Index next_on_chain(Index c, Index from) const
+  {
+    return adj_begin(c)[0] == from ? adj_begin(c)[1] : adj_begin(c)[0];
+  }
   const Index* adj_begin(Index c) const { return adj_.data() + adj_begin_[c]; }
   const Index* adj_end(Index c) const { return adj_.data() + adj_begin_[c + 1]; }
   bool adjacent(Index a, Index b) const { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); }
@@ -1392,8 +1398,7 @@ private:
       if(r > 6 * d0 || pts.size() == 4 || degree(cur) > 2) break;
       if(r >= 1.2 * d0) pts.push_back(out.point(cur));
       if(degree(cur) != 2) break;
-      const Index* nb = adj_begin(cur);
-      const Index next = nb[0] == prev ? nb[1] : nb[0];
+      const Index next = next_on_chain(cur, prev);
       prev = cur;
       cur = next;
     }
@@ -1471,8 +1476,7 @@ private:
       while(degree(cur) == 2 && cur != c && length_between(&placed[3 * std::size_t(cur)], y) <= reach)
       {
         near.push_back(cur);
-        const Index* nb = adj_begin(cur);
-        const Index next = nb[0] == prev ? nb[1] : nb[0];
+        const Index next = next_on_chain(cur, prev);
         prev = cur;
         cur = next;
       }
