@@ -154,12 +154,15 @@ public:
           if(!seen && nc < 64) candidates[nc++] = b;
         }
         if(nc == 0) continue;
+        // Whether v may leave a does not depend on where it goes: asked
+        // once, before any candidate is weighed.
+        if(!keeps_connected(v, a)) continue;
         Index best = no_index;
         double best_delta = -tol;
         for(std::size_t i = 0; i < nc; ++i)
         {
           const double d = energy.delta(*this, v, a, candidates[i]);
-          if(d < best_delta && admissible(v, a, candidates[i], moves))
+          if(d < best_delta && admissible_given_connected(v, a, candidates[i], moves))
           {
             best_delta = d;
             best = candidates[i];
@@ -182,6 +185,20 @@ public:
   /// Whether moving v from a to b keeps a connected and obeys `moves`.
   bool admissible(Index v, Index a, Index b, Moves moves) const
   {
+    return keeps_connected(v, a) && admissible_given_connected(v, a, b, moves);
+  }
+
+  /// Whether a stays connected without v: v's neighbours in a form one run
+  /// of its link.
+  bool keeps_connected(Index v, Index a) const
+  {
+    return count_link_runs(g_, v, [&](Index u) { return label_[u] == a; }) == 1;
+  }
+
+private:
+  // admissible(), once keeps_connected(v, a) holds.
+  bool admissible_given_connected(Index v, Index a, Index b, Moves moves) const
+  {
     if(moves == Moves::compact)
     {
       int in_a = 0, in_b = 0;
@@ -192,12 +209,12 @@ public:
       }
       if(in_a > in_b + 1) return false;
     }
-    if(count_link_runs(g_, v, [&](Index u) { return label_[u] == a; }) != 1) return false;
     if(moves != Moves::connected && count_link_runs(g_, v, [&](Index u) { return label_[u] == b; }) != 1)
       return false;
     return true;
   }
 
+public:
   void apply_move(Index v, Index a, Index b)
   {
     const double w = g_.weight[v];
