@@ -146,6 +146,16 @@ gcs_test::Shape catalogue_shape(const std::string& name)
   throw std::invalid_argument("no catalogue shape named " + name);
 }
 
+/// Remeshes `s` isotropically to `factor` times its mean edge length (three
+/// iterations, as the quality benchmark's remeshed copies).
+void remesh(gcs_test::Shape& s, double factor)
+{
+  const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
+  CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(s.mesh), factor * mean_edge, s.mesh,
+                                                     CGAL::parameters::number_of_iterations(3));
+  s.mesh.collect_garbage();
+}
+
 /// Skeletonizes the catalogue shape `name` with the default parameters and
 /// measures it against its ground truth.
 gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
@@ -309,13 +319,7 @@ BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
     const std::string shape_name(name);
     const bool remeshed = shape_name == "loops_2 remeshed";
     gcs_test::Shape s = catalogue_shape(remeshed ? "loops_2" : shape_name);
-    if(remeshed)
-    {
-      const double mean_edge = gcs_test::mesh_topology(s.mesh).mean_edge;
-      CGAL::Polygon_mesh_processing::isotropic_remeshing(faces(s.mesh), 0.5 * mean_edge, s.mesh,
-                                                         CGAL::parameters::number_of_iterations(3));
-      s.mesh.collect_garbage();
-    }
+    if(remeshed) remesh(s, 0.5);
     const Result r = check_closed_shape(s.name, s.mesh, s.genus);
     const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
     BOOST_TEST_CONTEXT(name) { check_truth_targets(e); }
@@ -370,6 +374,43 @@ BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
       }
     }
   }
+}
+
+// A tube's end node is its cap's centre, where the truth ends, on a fine
+// and on a coarse mesh alike. The centroid of the level curve a quarter
+// circle below the tip, where it stayed before place_arm_ends() moved tube
+// ends to their cap's centre, fell 0.25 radii short of it on the capsule
+// and 0.6 on its copy remeshed at twice its edge length (Hausdorff between
+// the two skeletons 3.3% of the diagonal); the tapered tube's thin end fell
+// 0.77 of its radius short, and 1.33 on the coarse copy (recall 0.986).
+// Now: within 0.06 radii on the capsule, 0.03 and 0.14 on the thin end.
+BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
+{
+  for(const char* name : {"capsule", "tapered_tube"})
+    for(const bool coarse : {false, true})
+    {
+      gcs_test::Shape s = catalogue_shape(name);
+      if(coarse) remesh(s, 2);
+      const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+      BOOST_TEST_CONTEXT(name << (coarse ? " remeshed at 2x" : ""))
+      {
+        check_truth_targets(against_truth(s, r.skeleton));
+        BOOST_TEST_REQUIRE(s.skeleton.size() == 1u);
+        const auto& truth = s.skeleton.front();
+        std::vector<gcs_test::K::Point_3> leaves;
+        for(auto v : CGAL::make_range(vertices(r.skeleton)))
+          if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
+        BOOST_TEST_REQUIRE(leaves.size() == 2u);
+        for(int end = 0; end < 2; ++end)
+        {
+          const gcs_test::K::Point_3& t = end == 0 ? truth.points.front() : truth.points.back();
+          const double radius = end == 0 ? truth.radius.front() : truth.radius.back();
+          double nearest = std::numeric_limits<double>::infinity();
+          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+          BOOST_TEST(nearest <= 0.2 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
+        }
+      }
+    }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -35,7 +35,8 @@
 //  5. a ring's node is the centroid of the plane section orthogonal to the
 //     local axis; an end's node the centroid of the level curve a quarter
 //     circle (pi/2 local radii) below its tip, a round cap's centre (a
-//     short arm's end, the centre of its cap's inscribed ball); a
+//     short arm's end, or a tube's end next to a ring: the centre of its
+//     cap's inscribed ball); a
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches, or, if some of its edges leave the shape from there,
 //     moves where it sees all its neighbours; an end on a junction that
@@ -957,14 +958,35 @@ private:
 
   /// The end piece of a short arm can be an oblique patch of its cap, whose
   /// level curve's centre lies near the surface: such an end's node moves to
-  /// the centre of the cap (End_protrusion::cap_centre()).
+  /// the centre of the cap (End_protrusion::cap_centre()). So does the end
+  /// of a tube, next to a ring, where that centre is found within one depth
+  /// of the ring's node from the end's, at half to one and a half times that
+  /// depth, and in sight of the ring's node: the height of the level curve a
+  /// quarter circle below the tip follows the local radius, measured on the
+  /// mesh, while the cap's centre is the shape's (the capsule's ends were
+  /// 0.25 radii short of it, and 0.6 on its copy remeshed at twice its edge
+  /// length). A fat end on a thin ring (a body on a thin tube) is no cap.
   void place_arm_ends(Refined_skeleton& out) const
   {
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
     const End_protrusion protruding(*this, &made);
+    std::vector<Index> tip_of(k_, no_index);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+    {
+      Index& t = tip_of[label_[v]];
+      if(t == no_index || value_[v] > value_[t]) t = v;
+    }
     for(Index c = 0; c < k_; ++c)
     {
       if(degree(c) != 1) continue;
+      const Index b = *adj_begin(c);
+      if(degree(b) == 2)
+      {
+        double y[3];
+        if(tube_end_cap_centre(c, b, made, protruding, tip_of[c], y))
+          for(int j = 0; j < 3; ++j) out.xyz[3 * std::size_t(c) + j] = y[j];
+        continue;
+      }
       double J[3];
       double r_arm;
       Index tip;
@@ -978,6 +1000,19 @@ private:
         continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
+  }
+
+  /// The centre of the cap of tube end `c`, whose tip is `tip`, next to
+  /// ring `b`, into `y`, if it is where place_arm_ends() takes it.
+  bool tube_end_cap_centre(Index c, Index b, const Refined_skeleton& made, const End_protrusion& protruding,
+                           Index tip, double y[3]) const
+  {
+    const double* ring = made.point(b);
+    if(!inside(ring)) return false;
+    const double d = depth(ring);
+    if(!protruding.cap_centre(c, g_.point(tip), ring, d, y) || !inside(y)) return false;
+    const double dy = depth(y);
+    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(made.point(c), y) <= d && segment_inside(y, ring);
   }
 
   /// Where a thin arm leaves a thick junction, the bands that cross the
