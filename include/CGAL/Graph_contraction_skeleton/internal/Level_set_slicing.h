@@ -959,13 +959,14 @@ private:
   /// The end piece of a short arm can be an oblique patch of its cap, whose
   /// level curve's centre lies near the surface: such an end's node moves to
   /// the centre of the cap (End_protrusion::cap_centre()). So does the end
-  /// of a tube, next to a ring, where that centre is found within one depth
-  /// of the ring's node from the end's, at half to one and a half times that
-  /// depth, and in sight of the ring's node: the height of the level curve a
-  /// quarter circle below the tip follows the local radius, measured on the
-  /// mesh, while the cap's centre is the shape's (the capsule's ends were
-  /// 0.25 radii short of it, and 0.6 on its copy remeshed at twice its edge
-  /// length). A fat end on a thin ring (a body on a thin tube) is no cap.
+  /// of a tube, next to a ring, where that centre lies within one of the
+  /// ring's depths of the end's node, half to one and a half times as deep
+  /// as the ring, and in sight of the ring's node: the height of the level
+  /// curve a quarter circle below the tip follows the local radius, measured
+  /// on the mesh, while the cap's centre is the shape's (the capsule's ends
+  /// were 0.25 radii short of it, and 0.6 on its copy remeshed at twice its
+  /// edge length). A fat end on a thin ring (a body on a thin tube) is no
+  /// cap.
   void place_arm_ends(Refined_skeleton& out) const
   {
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves

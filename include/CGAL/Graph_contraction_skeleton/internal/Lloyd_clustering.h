@@ -195,6 +195,20 @@ public:
     return count_link_runs(g_, v, [&](Index u) { return label_[u] == a; }) == 1;
   }
 
+  void apply_move(Index v, Index a, Index b)
+  {
+    const double w = g_.weight[v];
+    const double* x = g_.point(v);
+    for(int k = 0; k < 3; ++k)
+    {
+      S_[3 * std::size_t(a) + k] -= w * x[k];
+      S_[3 * std::size_t(b) + k] += w * x[k];
+    }
+    W_[a] -= w; W_[b] += w;
+    --size_[a]; ++size_[b];
+    label_[v] = b;
+  }
+
 private:
   // admissible(), once keeps_connected(v, a) holds.
   bool admissible_given_connected(Index v, Index a, Index b, Moves moves) const
@@ -214,22 +228,6 @@ private:
     return true;
   }
 
-public:
-  void apply_move(Index v, Index a, Index b)
-  {
-    const double w = g_.weight[v];
-    const double* x = g_.point(v);
-    for(int k = 0; k < 3; ++k)
-    {
-      S_[3 * std::size_t(a) + k] -= w * x[k];
-      S_[3 * std::size_t(b) + k] += w * x[k];
-    }
-    W_[a] -= w; W_[b] += w;
-    --size_[a]; ++size_[b];
-    label_[v] = b;
-  }
-
-private:
   void recompute_sums(std::size_t k)
   {
     W_.assign(k, 0.);
