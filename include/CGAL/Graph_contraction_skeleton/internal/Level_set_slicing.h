@@ -636,6 +636,9 @@ private:
         for(int j = 0; j < 3; ++j) centroid_[3 * c + j] /= std::max(1., members_[c]);
     }
 
+    /// The tip of piece `c`: its vertex farthest from the source.
+    Index tip(Index c) const { return tip_[c]; }
+
     /// End `c` (one neighbour).
     double of(Index c) const
     {
@@ -971,12 +974,6 @@ private:
   {
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
     const End_protrusion protruding(*this, &made);
-    std::vector<Index> tip_of(k_, no_index);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v)
-    {
-      Index& t = tip_of[label_[v]];
-      if(t == no_index || value_[v] > value_[t]) t = v;
-    }
     for(Index c = 0; c < k_; ++c)
     {
       if(degree(c) != 1) continue;
@@ -984,7 +981,7 @@ private:
       if(degree(b) == 2)
       {
         double y[3];
-        if(tube_end_cap_centre(c, b, made, protruding, tip_of[c], y))
+        if(tube_end_cap_centre(c, b, made, protruding, y))
           for(int j = 0; j < 3; ++j) out.xyz[3 * std::size_t(c) + j] = y[j];
         continue;
       }
@@ -1003,15 +1000,15 @@ private:
     }
   }
 
-  /// The centre of the cap of tube end `c`, whose tip is `tip`, next to
-  /// ring `b`, into `y`, if it is where place_arm_ends() takes it.
+  /// The centre of the cap of tube end `c`, next to ring `b`, into `y`, if
+  /// it is where place_arm_ends() takes it.
   bool tube_end_cap_centre(Index c, Index b, const Refined_skeleton& made, const End_protrusion& protruding,
-                           Index tip, double y[3]) const
+                           double y[3]) const
   {
     const double* ring = made.point(b);
     if(!inside(ring)) return false;
     const double d = depth(ring);
-    if(!protruding.cap_centre(c, g_.point(tip), ring, d, y) || !inside(y)) return false;
+    if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), ring, d, y) || !inside(y)) return false;
     const double dy = depth(y);
     return dy >= 0.5 * d && dy <= 1.5 * d && length_between(made.point(c), y) <= d && segment_inside(y, ring);
   }
