@@ -182,12 +182,6 @@ public:
     return total;
   }
 
-  /// Whether moving v from a to b keeps a connected and obeys `moves`.
-  bool admissible(Index v, Index a, Index b, Moves moves) const
-  {
-    return keeps_connected(v, a) && admissible_given_connected(v, a, b, moves);
-  }
-
   /// Whether a stays connected without v: v's neighbours in a form one run
   /// of its link.
   bool keeps_connected(Index v, Index a) const
@@ -210,7 +204,8 @@ public:
   }
 
 private:
-  // admissible(), once keeps_connected(v, a) holds.
+  // Whether moving v from a to b obeys `moves`, once keeps_connected(v, a)
+  // holds.
   bool admissible_given_connected(Index v, Index a, Index b, Moves moves) const
   {
     if(moves == Moves::compact)
