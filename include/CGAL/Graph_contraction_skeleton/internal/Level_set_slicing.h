@@ -57,11 +57,12 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
-#include <CGAL/Graph_contraction_skeleton/internal/Point_memo.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Shape_probe.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/medial_edge_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
 
 #include <algorithm>
@@ -80,17 +81,15 @@ namespace internal {
 class Level_set_slicing
 {
 public:
-  /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q, h)`:
-  /// the surface point q closest to p, searched from triangle h (a nearby
-  /// query's, or no_index) and setting h to q's; `crosses(a, b)`: whether the segment
-  /// from a to b meets the surface; `cancelled()`, asked between steps:
-  /// whether to give up (slice() then returns an empty skeleton).
+  /// `inside`, `closest` and `crosses`: the shape, as Shape_probe takes it;
+  /// `cancelled()`, asked between steps: whether to give up (slice() then
+  /// returns an empty skeleton).
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
                     const std::function<void(const double*, double*, Index&)>& closest,
                     const std::function<bool(const double*, const double*)>& crosses,
                     const std::function<bool()>& cancelled = std::function<bool()>())
-    : g_(g), topo_(topo), inside_(inside), closest_(closest), crosses_(crosses), cancelled_(cancelled)
+    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled)
   {
     double sum = 0;
     for(const auto& e : g_.edge_ends) sum += length(e[0], e[1]);
@@ -210,14 +209,11 @@ public:
     for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
     place_junctions_where_arms_meet(out);
     subdivide_edges_near_surface(
-      g_, out, [this](const double* p) { return inside(p); }, [this](const double* p) { return depth(p); },
-      [this](const double* p, double* q) {
-        Index hint = no_index;
-        closest_(p, q, hint);
-      },
-      [this](double* x) { return climb_to_medial_point(x); },
-      [this](const double* a, const double* b) { return segment_inside(a, b); },
-      [this](const double* x, const double* p) { return sees_surface_point(x, p); });
+      g_, out, [this](const double* p) { return probe_.inside(p); }, [this](const double* p) { return probe_.depth(p); },
+      [this](const double* p, double* q) { probe_.closest(p, q); },
+      [this](double* x) { return probe_.climb_to_medial_point(x); },
+      [this](const double* a, const double* b) { return probe_.segment_inside(a, b); },
+      [this](const double* x, const double* p) { return probe_.sees_surface_point(x, p); });
     return out;
   }
 
@@ -439,7 +435,7 @@ private:
       const double rms = std::sqrt(std::max(0., s2[c] / w[c] - c2));
       // A flat or bent band is thinner than its RMS radius: the depth of
       // its centre bounds the thickness too. A round ring has both equal.
-      const double deep = depth(centre);
+      const double deep = probe_.depth(centre);
       out[c] = std::min(rms, 2 * deep);
       round_[c] = rms < 1.5 * deep;
     }
@@ -577,7 +573,7 @@ private:
       double base[3], c2 = 0;
       for(int j = 0; j < 3; ++j) { base[j] = s1[3 * c + j] / w[c]; c2 += base[j] * base[j]; }
       const double base_radius = std::sqrt(std::max(0., s2[c] / w[c] - c2));
-      const bool shallow = vmax[c] - vmin[c] < 3 && depth(base) < 0.3 * base_radius;
+      const bool shallow = vmax[c] - vmin[c] < 3 && probe_.depth(base) < 0.3 * base_radius;
       // Long in local radii, an end next to a junction can still be the
       // outside of a bend, which joins it.
       bool bend = false;
@@ -660,16 +656,16 @@ private:
       if(members_[c] < 3 || s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
       const Refined_skeleton& nodes_ = nodes();
       double r_wide = r_max_[c];
-      if(node_inside(c)) r_wide = std::max(r_wide, s_.depth(nodes_.point(c)));
+      if(node_inside(c)) r_wide = std::max(r_wide, s_.probe_.depth(nodes_.point(c)));
       r_arm = r_wide;
       tip = tip_[c];
       const double* t = s_.g_.point(tip);
-      double out = length_between(J, t) - s_.depth(J);
+      double out = length_between(J, t) - s_.probe_.depth(J);
       // Where two fronts met on a tube, a tongue's tip is on the surface
       // that the balls of the rings around already touch.
       for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
         if(*p != c && node_inside(*p))
-          out = std::min(out, length_between(nodes_.point(*p), t) - s_.depth(nodes_.point(*p)));
+          out = std::min(out, length_between(nodes_.point(*p), t) - s_.probe_.depth(nodes_.point(*p)));
       // The end's radius: that of its cap's inscribed ball where the cap's
       // centre is found. Its local radii can be those of the junction
       // (carried into a short arm from the body it leaves) or a fraction of
@@ -678,8 +674,8 @@ private:
       double X[3];
       const bool has_cap = cap_centre(c, t, J, r_arm, X);
       if(has_cap_out) *has_cap_out = has_cap;
-      if(has_cap) r_wide = std::max(r_wide, s_.depth(X));
-      r_arm = has_cap ? s_.depth(X) : r_wide;
+      if(has_cap) r_wide = std::max(r_wide, s_.probe_.depth(X));
+      r_arm = has_cap ? s_.probe_.depth(X) : r_wide;
       if(out < r_arm) return out / r_arm;
       // A tongue can also lie along a tube, away from the rings: the
       // centre of its cap is then on the tube's axis, which the skeleton
@@ -693,17 +689,17 @@ private:
       // them by about its radius (a stub two radii long: by one).
       if(has_cap && bend)
       {
-        double beyond = length_between(X, J) - s_.depth(J);
+        double beyond = length_between(X, J) - s_.probe_.depth(J);
         for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
           if(*p != c && node_inside(*p))
-            beyond = std::min(beyond, length_between(nodes_.point(*p), X) - s_.depth(nodes_.point(*p)));
+            beyond = std::min(beyond, length_between(nodes_.point(*p), X) - s_.probe_.depth(nodes_.point(*p)));
         *bend = beyond < 0.5 * r_arm;
       }
       return out / r_arm;
     }
 
     /// The centre of the cap of end `c` at tip `t`: climbed to
-    /// (climb_to_medial_point()) from half the end's radius inside the tip,
+    /// (probe_.climb_to_medial_point()) from half the end's radius inside the tip,
     /// towards `J`, or where that start is outside (on a coarse mesh, the
     /// tip vertex can lie on the side of the cap, the junction's centre off
     /// the arm's axis), towards the end's node if that is inside. False if
@@ -716,11 +712,11 @@ private:
         if(!(towards > 0)) return false;
         for(int j = 0; j < 3; ++j)
           X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (towards_point[j] - t[j]) / towards;
-        return s_.inside(X);
+        return s_.probe_.inside(X);
       };
       if(!start(J) && !(node_inside(c) && start(nodes().point(c)))) return false;
-      if(!s_.climb_to_medial_point(X)) return false;
-      return length_between(X, t) <= 2 * s_.depth(X);
+      if(!s_.probe_.climb_to_medial_point(X)) return false;
+      return length_between(X, t) <= 2 * s_.probe_.depth(X);
     }
 
   private:
@@ -735,7 +731,7 @@ private:
     /// Whether piece `c`'s node is inside the shape, cached.
     bool node_inside(Index c) const
     {
-      if(node_inside_[c] == 0) node_inside_[c] = s_.inside(nodes().point(c)) ? 1 : 2;
+      if(node_inside_[c] == 0) node_inside_[c] = s_.probe_.inside(nodes().point(c)) ? 1 : 2;
       return node_inside_[c] == 1;
     }
 
@@ -753,8 +749,8 @@ private:
       double best = -1;
       auto try_from = [&](const double* p) {
         double x[3] = {p[0], p[1], p[2]};
-        if(!s_.climb_to_medial_point(x, 2e-2)) return;
-        const double d = s_.depth(x);
+        if(!s_.probe_.climb_to_medial_point(x, 2e-2)) return;
+        const double d = s_.probe_.depth(x);
         if(d > best) { best = d; for(int j = 0; j < 3; ++j) J[j] = x[j]; }
       };
       try_from(nodes_.point(b));
@@ -902,7 +898,7 @@ private:
       // Also a leftover of that meeting: an end within a local radius of
       // the node it hangs from (a real end reaches a cap's centre beyond).
       const double rc = r[c];
-      if(depth(out.point(c)) >= 0.5 * rc && length_between(out.point(c), out.point(b)) >= rc) continue;
+      if(probe_.depth(out.point(c)) >= 0.5 * rc && length_between(out.point(c), out.point(b)) >= rc) continue;
       if(protruding.of(c) >= 1.0) continue;  // an arm, whatever its node: place_arm_ends()
       uf.unite(b, c);
       ++merged;
@@ -994,7 +990,7 @@ private:
       if(!protruding.cap_centre(c, g_.point(tip), J, r_arm, y)) continue;
       // A node inside, deep enough and no nearer the tip than the cap's
       // centre stays (a level curve's centroid below the cap).
-      if(inside(x) && depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
+      if(probe_.inside(x) && probe_.depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
         continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
@@ -1006,11 +1002,11 @@ private:
                            double y[3]) const
   {
     const double* ring = made.point(b);
-    if(!inside(ring)) return false;
-    const double d = depth(ring);
-    if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), ring, d, y) || !inside(y)) return false;
-    const double dy = depth(y);
-    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(made.point(c), y) <= d && segment_inside(y, ring);
+    if(!probe_.inside(ring)) return false;
+    const double d = probe_.depth(ring);
+    if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), ring, d, y) || !probe_.inside(y)) return false;
+    const double dy = probe_.depth(y);
+    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(made.point(c), y) <= d && probe_.segment_inside(y, ring);
   }
 
   /// Where a thin arm leaves a thick junction, the bands that cross the
@@ -1033,7 +1029,7 @@ private:
       else if(degree(n1) >= 3 && !touched[n1]) { junction = n1; other = n0; }
       if(junction == no_index || adjacent(other, junction)) continue;
       const double rc = r[c];
-      const double d = depth(out.point(c));
+      const double d = probe_.depth(out.point(c));
       if(d >= 0.5 * rc) continue;
       uf.unite(junction, c);
       touched[c] = touched[junction] = touched[other] = 1;
@@ -1061,7 +1057,7 @@ private:
     const std::vector<double> r = mean_radius();
     std::vector<double> d(k_, 0.);
     for(Index c = 0; c < k_; ++c)
-      if(degree(c) >= 3) d[c] = inside(out.point(c)) ? depth(out.point(c)) : 0.;
+      if(degree(c) >= 3) d[c] = probe_.inside(out.point(c)) ? probe_.depth(out.point(c)) : 0.;
     auto common_neighbour = [&](Index a, Index b) {
       for(const Index* q = adj_begin(a); q != adj_end(a); ++q)
         if(*q != b && adjacent(b, *q)) return true;
@@ -1071,7 +1067,7 @@ private:
     auto blocked = [&](Index c, std::vector<Index>& out_of_shape) {
       out_of_shape.clear();
       for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-        if(!segment_inside(out.point(c), out.point(*q))) out_of_shape.push_back(*q);
+        if(!probe_.segment_inside(out.point(c), out.point(*q))) out_of_shape.push_back(*q);
     };
     Union_find uf(k_);
     std::vector<char> touched(k_, 0);
@@ -1091,7 +1087,7 @@ private:
         if(!join && !out_of_shape.empty() && std::find(out_of_shape.begin(), out_of_shape.end(), b) == out_of_shape.end())
         {
           join = true;
-          for(Index x : out_of_shape) join = join && segment_inside(out.point(b), out.point(x));
+          for(Index x : out_of_shape) join = join && probe_.segment_inside(out.point(b), out.point(x));
         }
         if(!join) continue;
         if(into == no_index || d[b] > d[into]) into = b;
@@ -1137,7 +1133,7 @@ private:
       const std::size_t deg = degree(c);
       if(deg < 4) continue;
       int leaving = 0;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) leaving += !segment_inside(out.point(c), out.point(*q));
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) leaving += !probe_.segment_inside(out.point(c), out.point(*q));
       if(leaving == 0) continue;
       // Where each neighbour touches c: the centroid of c's vertices next to it.
       std::vector<double> contact(3 * deg, 0.), weight(deg, 0.);
@@ -1247,7 +1243,7 @@ private:
       {
         for(int j = 0; j < 3; ++j) centre[h][j] /= size[h];
         std::array<double, 3> x = {centre[h][0], centre[h][1], centre[h][2]};
-        if(climb_to_medial_point(x.data())) { candidates[h].push_back(x); for(int j = 0; j < 3; ++j) centre[h][j] = x[j]; }
+        if(probe_.climb_to_medial_point(x.data())) { candidates[h].push_back(x); for(int j = 0; j < 3; ++j) centre[h][j] = x[j]; }
       }
       std::vector<const double*> sights;
       for(int h = 0; h < 2; ++h)
@@ -1265,15 +1261,15 @@ private:
         {
           int k = 0;
           for(std::size_t i = 0; i < deg; ++i)
-            if(side[i] == h) k += !segment_inside(x.data(), out.point(adj_begin(c)[i]));
-          unseen[h].push_back(inside(x.data()) ? k : -1);
+            if(side[i] == h) k += !probe_.segment_inside(x.data(), out.point(adj_begin(c)[i]));
+          unseen[h].push_back(probe_.inside(x.data()) ? k : -1);
         }
       int best = std::numeric_limits<int>::max();
       for(std::size_t a = 0; a < candidates[0].size(); ++a)
         for(std::size_t b = 0; b < candidates[1].size(); ++b)
           if(unseen[0][a] >= 0 && unseen[1][b] >= 0 && unseen[0][a] + unseen[1][b] < best)
             best = std::min(best, unseen[0][a] + unseen[1][b] +
-                                    !segment_inside(candidates[0][a].data(), candidates[1][b].data()));
+                                    !probe_.segment_inside(candidates[0][a].data(), candidates[1][b].data()));
       if(best >= leaving) continue;
       const Index id = Index(k_ + added);
       for(Index v : members[c])
@@ -1307,7 +1303,7 @@ private:
       if(degree(c) < 3) continue;
       auto seen = [&](const double* x) {
         int k = 0;
-        for(const Index* q = adj_begin(c); q != adj_end(c); ++q) k += segment_inside(x, out.point(*q));
+        for(const Index* q = adj_begin(c); q != adj_end(c); ++q) k += probe_.segment_inside(x, out.point(*q));
         return k;
       };
       if(seen(out.point(c)) == int(degree(c))) continue;
@@ -1317,21 +1313,21 @@ private:
       // Candidates: the piece's centroid, climbed, and sight_candidates().
       std::vector<std::array<double, 3> > candidates(1);
       for(int j = 0; j < 3; ++j) candidates[0][j] = centroid[3 * c + j] / std::max(1., count[c]);
-      climb_to_medial_point(candidates[0].data());
+      probe_.climb_to_medial_point(candidates[0].data());
       sight_candidates(neighbours, out.point(c), candidates);
       // Each also climbed: from a point in sight on an arm's side, the
       // climb can reach the junction's centre and still see them all.
       for(std::size_t i = 1, end = candidates.size(); i < end; ++i)
       {
         std::array<double, 3> x = candidates[i];
-        if(inside(x.data()) && climb_to_medial_point(x.data())) candidates.push_back(x);
+        if(probe_.inside(x.data()) && probe_.climb_to_medial_point(x.data())) candidates.push_back(x);
       }
       double best_depth = -1;
       const double* best = nullptr;
       for(const auto& y : candidates)
       {
-        if(!inside(y.data()) || seen(y.data()) < int(deg)) continue;
-        const double d = depth(y.data());
+        if(!probe_.inside(y.data()) || seen(y.data()) < int(deg)) continue;
+        const double d = probe_.depth(y.data());
         if(d > best_depth) { best = y.data(); best_depth = d; }
       }
       if(best != nullptr)
@@ -1373,11 +1369,11 @@ private:
       const double* x0 = out.point(c);
       // The scale: the node's depth, or where it is outside (the centroid
       // of a level curve round a bend), the deepest of its neighbours'.
-      const bool was_inside = inside(x0);
-      double d0 = was_inside ? depth(x0) : 0.;
+      const bool was_inside = probe_.inside(x0);
+      double d0 = was_inside ? probe_.depth(x0) : 0.;
       if(!was_inside)
         for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-          if(inside(out.point(*q))) d0 = std::max(d0, depth(out.point(*q)));
+          if(probe_.inside(out.point(*q))) d0 = std::max(d0, probe_.depth(out.point(*q)));
       if(!(d0 > 0)) continue;
       std::vector<Axis_line> lines;
       for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
@@ -1394,13 +1390,13 @@ private:
       double y[3];
       if(!nearest_point_to_lines(lines, x0, y)) continue;
       const double shift = length_between(y, x0);
-      if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !inside(y)) continue;
-      const double dy = depth(y);
+      if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !probe_.inside(y)) continue;
+      const double dy = probe_.depth(y);
       if(!(dy >= (was_inside ? 1. : 0.5) * d0)) continue;
       bool meet = true;
       for(const Axis_line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
       bool sees = true;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) sees = sees && segment_inside(y, out.point(*q));
+      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) sees = sees && probe_.segment_inside(y, out.point(*q));
       if(!meet || !sees) continue;
       for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = y[j];
       moved.push_back(c);
@@ -1501,7 +1497,7 @@ private:
   void straighten_rings_beside(Index c, std::vector<double>& placed) const
   {
     const double* y = &placed[3 * std::size_t(c)];
-    const double reach = 2 * depth(y);
+    const double reach = 2 * probe_.depth(y);
     for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
     {
       std::vector<Index> near;
@@ -1521,7 +1517,7 @@ private:
         u[j] = z[j] - y[j];
         uu += u[j] * u[j];
       }
-      if(!(uu > 0) || !segment_inside(y, z)) continue;
+      if(!(uu > 0) || !probe_.segment_inside(y, z)) continue;
       for(Index a : near)
       {
         double* p = &placed[3 * std::size_t(a)];
@@ -1532,15 +1528,6 @@ private:
         for(int j = 0; j < 3; ++j) p[j] = y[j] + t * u[j];
       }
     }
-  }
-
-  static double distance_to_line(const double* p, const double* m, const double* u)
-  {
-    const double w[3] = {p[0] - m[0], p[1] - m[1], p[2] - m[2]};
-    const double t = w[0] * u[0] + w[1] * u[1] + w[2] * u[2];
-    double s = 0;
-    for(int j = 0; j < 3; ++j) s += (w[j] - t * u[j]) * (w[j] - t * u[j]);
-    return std::sqrt(s);
   }
 
   /// Where a junction's node can go to see the nodes `sights`: their
@@ -1591,22 +1578,6 @@ private:
       }
       for(int j = 0; j < 3; ++j) x[j] = sum[j] / w;
     }
-  }
-
-  /// Whether the segment from `a` to `b` stays inside the shape.
-  bool segment_inside(const double* a, const double* b) const
-  {
-    return inside(a) && inside(b) && !crosses_(a, b);
-  }
-
-  /// Whether the surface point `p` is visible from `x` (inside): the
-  /// segment from x to a point a millionth of its length short of p meets
-  /// no surface.
-  bool sees_surface_point(const double* x, const double* p) const
-  {
-    double q[3];
-    for(int j = 0; j < 3; ++j) q[j] = p[j] + 1e-6 * (x[j] - p[j]);
-    return inside(x) && !crosses_(x, q);
   }
 
   /// 5. Nodes and edges.
@@ -1690,7 +1661,7 @@ private:
   /// With `deepest` (the last centring, once the pieces are final: node
   /// positions steer the joins before it), a node whose centroid is less
   /// than four fifths as deep as the deepest point of the section climbed to
-  /// from it (climb_in_plane()) takes that point instead.
+  /// from it (probe_.climb_in_plane()) takes that point instead.
   void centre_on_cross_sections(Refined_skeleton& out, int rounds, bool deepest = false) const
   {
     const std::size_t n = g_.number_of_vertices();
@@ -1763,14 +1734,14 @@ private:
         for(const Index* p = adj_begin(c); p != adj_end(c); ++p) section(*p);
         if(!(total > 0)) continue;
         const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
-        if(!inside(y)) continue;
+        if(!probe_.inside(y)) continue;
         // Next to a junction the plane also cuts the tube that joins there,
         // and the centroid slides towards it, off the axis and close to the
         // surface, while the section's deepest point near it stays on the
         // axis. On a round section the centroid is that point already.
         double z[3] = {y[0], y[1], y[2]};
         const double* best = y;
-        if(deepest && climb_in_plane(z, u) && depth(z) > 1.25 * depth(y)) best = z;
+        if(deepest && probe_.climb_in_plane(z, u) && probe_.depth(z) > 1.25 * probe_.depth(y)) best = z;
         for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
       }
       out.xyz.swap(moved);
@@ -1778,123 +1749,17 @@ private:
     }
   }
 
-  /// Whether p is strictly inside the shape (remembered: Point_memo.h).
-  bool inside(const double* p) const
-  {
-    return inside_memo_.get(p, 0., [&]() { return char(inside_(p) ? 1 : 0); }) == 1;
-  }
-
-  /// The distance from p to the surface (remembered).
-  double depth(const double* p) const
-  {
-    return depth_memo_.get(p, 0., [&]() {
-      double q[3];
-      Index hint = no_index;
-      closest_(p, q, hint);
-      return length_between(p, q);
-    });
-  }
-
   /// Where tubes meet, the centre of the largest ball inside the shape is
-  /// the junction: a junction node climbs the distance to the surface,
-  /// stepping away from its closest surface point, from the centroid of its
-  /// level curve, as long as it gets deeper (its steps, shorter than the
-  /// depth, stay inside).
+  /// the junction: a junction's node climbs to it from the centroid of its
+  /// level curve (Shape_probe::climb_to_medial_point()).
   void climb_to_medial_point(Index c, Refined_skeleton& out) const
   {
-    climb_to_medial_point(&out.xyz[3 * std::size_t(c)]);
-  }
-  /// `tolerance`: the climb stops when its step falls below that fraction
-  /// of the depth. False (and x unchanged) if x is not inside the shape.
-  /// Remembered per start and tolerance: after a join, the pieces it did
-  /// not touch climb from where they did before.
-  bool climb_to_medial_point(double* x, double tolerance = 1e-3) const
-  {
-    const Climb& c = climb_memo_.get(x, tolerance, [&]() {
-      Climb r;
-      for(int j = 0; j < 3; ++j) r.x[j] = x[j];
-      r.reached = climb(r.x, tolerance);
-      return r;
-    });
-    if(c.reached)
-      for(int j = 0; j < 3; ++j) x[j] = c.x[j];
-    return c.reached;
-  }
-
-  struct Climb
-  {
-    double x[3];   // where the climb ended
-    bool reached;  // false: it started outside the shape
-  };
-
-  /// The climb itself (climb_to_medial_point() without the memo): steps
-  /// away from the closest surface point while the depth grows. With `u`
-  /// (a unit vector), within the plane through x orthogonal to it: towards
-  /// the centre of the section's largest inscribed disc (climb_in_plane()),
-  /// stopping where the closest surface point lies (nearly) along u.
-  bool climb(double* x, double tolerance, const double* u = nullptr) const
-  {
-    if(!inside(x)) return false;
-    // The step's direction, unnormalised, and its length.
-    const auto away = [u](const double* p, const double* q, double* dir) {
-      for(int j = 0; j < 3; ++j) dir[j] = p[j] - q[j];
-      if(u != nullptr)
-      {
-        const double along = dir[0] * u[0] + dir[1] * u[1] + dir[2] * u[2];
-        for(int j = 0; j < 3; ++j) dir[j] -= along * u[j];
-      }
-      return std::sqrt(dir[0] * dir[0] + dir[1] * dir[1] + dir[2] * dir[2]);
-    };
-    double q[3], dir[3];
-    Index hint = no_index;  // each step starts its search from the last closest triangle
-    closest_(x, q, hint);
-    double d = length_between(x, q);
-    double norm = away(x, q, dir);
-    double step = 0.25 * d;
-    for(int it = 0; it < 60 && step > tolerance * d && norm > 0.1 * d; ++it)
-    {
-      double y[3];
-      for(int j = 0; j < 3; ++j) y[j] = x[j] + step * dir[j] / norm;
-      double qy[3];
-      Index hint_y = hint;
-      closest_(y, qy, hint_y);
-      const double dy = length_between(y, qy);
-      // Steps are shorter than the depth, so y is inside like x: the ball
-      // of radius d around x holds no surface point.
-      if(dy > d)
-      {
-        for(int j = 0; j < 3; ++j) { x[j] = y[j]; q[j] = qy[j]; }
-        d = dy;
-        hint = hint_y;
-        norm = away(x, q, dir);
-      }
-      else step *= 0.5;
-    }
-    return true;
-  }
-
-  /// climb() within the plane through x orthogonal to the unit vector u.
-  bool climb_in_plane(double* x, const double* u, double tolerance = 1e-3) const { return climb(x, tolerance, u); }
-
-  static double distance_to_segment(const double* x, const double* a, const double* b)
-  {
-    double ab[3], ax[3], l2 = 0, t = 0;
-    for(int j = 0; j < 3; ++j) { ab[j] = b[j] - a[j]; ax[j] = x[j] - a[j]; l2 += ab[j] * ab[j]; t += ab[j] * ax[j]; }
-    t = l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0.;
-    double p[3];
-    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * ab[j];
-    return length_between(x, p);
-  }
-  static double length_between(const double* p, const double* q)
-  {
-    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
+    probe_.climb_to_medial_point(&out.xyz[3 * std::size_t(c)]);
   }
 
   const Surface_graph& g_;
   const Input_topology& topo_;
-  std::function<bool(const double*)> inside_;
-  std::function<void(const double*, double*, Index&)> closest_;
-  std::function<bool(const double*, const double*)> crosses_;
+  Shape_probe probe_;
   std::function<bool()> cancelled_;
   double spacing_ = 1, mean_edge_ = 1;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
@@ -1905,9 +1770,6 @@ private:
   std::vector<Index> label_;
   std::size_t k_ = 0;
   std::vector<Index> adj_begin_, adj_;
-  mutable Point_memo<char> inside_memo_;
-  mutable Point_memo<double> depth_memo_;
-  mutable Point_memo<Climb> climb_memo_;
 };
 
 } // namespace internal
