@@ -52,13 +52,22 @@
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries
 // other sources and band widths, or falls back on the converged graph.
+//
+// This file holds steps 1 to 4, the ends' nodes of step 5 and the order of
+// it all (slice()). Beside it: Band_pieces.h (the pieces and which touch),
+// Shape_probe.h (inside, depth, sight and the climb to the medial axis),
+// End_protrusion.h (how far an end sticks out of its junction, the centre
+// of its cap) and Slice_nodes.h (step 5 for rings and junctions).
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_LEVEL_SET_SLICING_H
 
+#include <CGAL/Graph_contraction_skeleton/internal/Band_pieces.h>
+#include <CGAL/Graph_contraction_skeleton/internal/End_protrusion.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Shape_probe.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Slice_nodes.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/medial_edge_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
@@ -89,12 +98,9 @@ public:
                     const std::function<void(const double*, double*, Index&)>& closest,
                     const std::function<bool(const double*, const double*)>& crosses,
                     const std::function<bool()>& cancelled = std::function<bool()>())
-    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled)
-  {
-    double sum = 0;
-    for(const auto& e : g_.edge_ends) sum += length(e[0], e[1]);
-    mean_edge_ = g_.edge_ends.empty() ? 1. : sum / double(g_.edge_ends.size());
-  }
+    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled), mean_edge_(mean_edge_length(g)),
+      pieces_(g), nodes_(g, pieces_, probe_, mean_edge_)
+  {}
 
 
   /// Steps 1 and 2: the roots and the local radius (once).
@@ -130,7 +136,7 @@ public:
     local_edge_.resize(n);
     for(Index v = 0; v < n; ++v)
     {
-      ring_radius_[v] = piece_radius[label_[v]];
+      ring_radius_[v] = piece_radius[pieces_.label(v)];
       double edge = 0;
       std::size_t count = 0;
       for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { edge += length(v, *p); ++count; }
@@ -161,10 +167,8 @@ public:
     smooth(value_, 4);
     std::vector<long> band(n);
     for(Index v = 0; v < n; ++v) band[v] = long(std::floor(value_[v] / spacing_));
-    pieces_of(band);
-    band_ = band;
-    join_at_saddles();
-    adjacency();
+    pieces_.cut(band);
+    pieces_.join_at_saddles();
     split_tips();
     for(int round = 0; round < 64 && !cancelled() && prune_short_ends(); ++round) {}
     if(cancelled()) return Refined_skeleton();
@@ -179,7 +183,7 @@ public:
     // caps' centres, tubes' nodes on their cross-sections.
     auto place_nodes = [this](Refined_skeleton& o) {
       place_arm_ends(o);
-      centre_on_cross_sections(o, 2);
+      nodes_.centre_on_cross_sections(o, mean_radius(), 2);
     };
     place_nodes(out);
     for(int round = 0; round < 4 && merge_shallow_rings_into_junctions(out); ++round)
@@ -189,8 +193,8 @@ public:
     }
     for(int round = 0;; ++round)
     {
-      for(Index c = 0; c < k_; ++c)
-        if(degree(c) >= 3) climb_to_medial_point(c, out);
+      for(Index c = 0; c < pieces_.size(); ++c)
+        if(pieces_.degree(c) >= 3) climb_to_medial_point(c, out);
       if(round == 4 || !merge_nested_junctions(out)) break;
       out = skeleton();
       place_nodes(out);
@@ -201,15 +205,16 @@ public:
     {
       out = skeleton();
       place_nodes(out);
-      for(Index c = 0; c < k_; ++c)
-        if(degree(c) >= 3) climb_to_medial_point(c, out);
+      for(Index c = 0; c < pieces_.size(); ++c)
+        if(pieces_.degree(c) >= 3) climb_to_medial_point(c, out);
     }
-    place_junctions_in_sight(out);
-    centre_on_cross_sections(out, 1, true);
+    nodes_.place_junctions_in_sight(out);
+    nodes_.centre_on_cross_sections(out, mean_radius(), 1, true);
     for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
-    place_junctions_where_arms_meet(out);
+    nodes_.place_junctions_where_arms_meet(out);
     subdivide_edges_near_surface(
-      g_, out, [this](const double* p) { return probe_.inside(p); }, [this](const double* p) { return probe_.depth(p); },
+      g_, out, [this](const double* p) { return probe_.inside(p); },
+      [this](const double* p) { return probe_.depth(p); },
       [this](const double* p, double* q) { probe_.closest(p, q); },
       [this](double* x) { return probe_.climb_to_medial_point(x); },
       [this](const double* a, const double* b) { return probe_.segment_inside(a, b); },
@@ -219,6 +224,23 @@ public:
 
 private:
   bool cancelled() const { return cancelled_ && cancelled_(); }
+
+  static double mean_edge_length(const Surface_graph& g)
+  {
+    double sum = 0;
+    for(const auto& e : g.edge_ends) sum += length_between(g.point(e[0]), g.point(e[1]));
+    return g.edge_ends.empty() ? 1. : sum / double(g.edge_ends.size());
+  }
+
+  /// 5. The nodes of the current pieces at their level curves' centroids,
+  /// and their edges (Slice_nodes).
+  Refined_skeleton skeleton() const { return nodes_.at_level_curves(value_, cap); }
+
+  /// End_protrusion of the current pieces, with their `nodes` if at hand.
+  End_protrusion protrusion(const Refined_skeleton* nodes = nullptr) const
+  {
+    return End_protrusion(g_, pieces_, probe_, value_, radius_, [this]() { return skeleton(); }, nodes);
+  }
 
   double length(Index a, Index b) const
   {
@@ -230,12 +252,11 @@ private:
   /// adjacency); returns the number of pieces with three or more neighbours.
   std::size_t thin_bands(const std::vector<double>& d, double width)
   {
-    band_.resize(d.size());
-    for(Index v = 0; v < d.size(); ++v) band_[v] = long(std::floor(d[v] / width));
-    pieces_of(band_);
-    adjacency();
+    std::vector<long> band(d.size());
+    for(Index v = 0; v < d.size(); ++v) band[v] = long(std::floor(d[v] / width));
+    pieces_.cut(band);
     std::size_t junctions = 0;
-    for(Index c = 0; c < k_; ++c) junctions += degree(c) >= 3;
+    for(Index c = 0; c < pieces_.size(); ++c) junctions += pieces_.degree(c) >= 3;
     return junctions;
   }
 
@@ -243,7 +264,7 @@ private:
   double median_radius(const std::vector<double>& radius) const
   {
     std::vector<double> r(g_.number_of_vertices());
-    for(Index v = 0; v < r.size(); ++v) r[v] = radius[label_[v]];
+    for(Index v = 0; v < r.size(); ++v) r[v] = radius[pieces_.label(v)];
     if(r.empty()) return 0;
     std::nth_element(r.begin(), r.begin() + std::ptrdiff_t(r.size() / 2), r.end());
     return r[r.size() / 2];
@@ -303,25 +324,25 @@ private:
   void choose_source_rings()
   {
     const std::size_t nc = topo_.number_of_components;
-    std::vector<Index> piece_component(k_, 0);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v) piece_component[label_[v]] = topo_.component[v];
-    std::vector<char> seen(k_, 0);
+    std::vector<Index> piece_component(pieces_.size(), 0);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v) piece_component[pieces_.label(v)] = topo_.component[v];
+    std::vector<char> seen(pieces_.size(), 0);
     std::vector<Index> best(nc, no_index);
     std::vector<std::size_t> best_length(nc, 0);
-    for(Index start = 0; start < k_; ++start)
+    for(Index start = 0; start < pieces_.size(); ++start)
     {
-      if(seen[start] || degree(start) != 2) continue;
+      if(seen[start] || pieces_.degree(start) != 2) continue;
       // The chain through `start`, walked both ways.
       std::vector<Index> side[2];
       seen[start] = 1;
       for(int dir = 0; dir < 2; ++dir)
       {
-        Index prev = start, cur = adj_begin(start)[dir];
-        while(degree(cur) == 2 && !seen[cur])
+        Index prev = start, cur = pieces_.adj_begin(start)[dir];
+        while(pieces_.degree(cur) == 2 && !seen[cur])
         {
           seen[cur] = 1;
           side[dir].push_back(cur);
-          const Index next = next_on_chain(cur, prev);
+          const Index next = pieces_.next_on_chain(cur, prev);
           prev = cur;
           cur = next;
         }
@@ -335,7 +356,7 @@ private:
     std::vector<Index> roots;
     std::vector<char> has_ring(nc, 0);
     for(Index v = 0; v < g_.number_of_vertices(); ++v)
-      if(best[topo_.component[v]] != no_index && label_[v] == best[topo_.component[v]])
+      if(best[topo_.component[v]] != no_index && pieces_.label(v) == best[topo_.component[v]])
       {
         roots.push_back(v);
         has_ring[topo_.component[v]] = 1;
@@ -343,24 +364,6 @@ private:
     for(Index r : roots_)
       if(!has_ring[topo_.component[r]]) roots.push_back(r);
     roots_.swap(roots);
-  }
-
-  /// Connected pieces of equal `band`.
-  void pieces_of(const std::vector<long>& band)
-  {
-    const std::size_t n = g_.number_of_vertices();
-    Union_find uf(n);
-    for(const auto& e : g_.edge_ends)
-      if(band[e[0]] == band[e[1]]) uf.unite(e[0], e[1]);
-    label_.assign(n, no_index);
-    std::vector<Index> id(n, no_index);
-    k_ = 0;
-    for(Index v = 0; v < n; ++v)
-    {
-      const Index r = uf.find(v);
-      if(id[r] == no_index) id[r] = Index(k_++);
-      label_[v] = id[r];
-    }
   }
 
   /// Edge-path distances are jagged (their level curves zigzag along mesh
@@ -382,53 +385,20 @@ private:
     }
   }
 
-  /// Where pieces meet at a point rather than along curves (three labels in
-  /// one triangle: a band boundary through a saddle, or a face spanning
-  /// three bands on a coarse mesh), the adjacency has a spurious cycle: such
-  /// pieces are joined, so that the boundaries between pieces are disjoint
-  /// circles and the certificate applies.
-  void join_at_saddles()
-  {
-    Union_find uf(k_);
-    std::size_t joins = 0;
-    for(const auto& f : g_.triangles)
-    {
-      const Index a = label_[f[0]], b = label_[f[1]], c = label_[f[2]];
-      if(a != b && b != c && a != c) { uf.unite(a, b); uf.unite(b, c); ++joins; }
-    }
-    if(joins > 0) join(uf);
-  }
-
-  /// Relabels the pieces by the classes of `uf` (numbered in order of their
-  /// smallest piece) and rebuilds the adjacency. Returns the new label of
-  /// every old piece.
-  std::vector<Index> join(Union_find& uf)
-  {
-    std::vector<Index> id(k_, no_index);
-    std::size_t next = 0;
-    for(Index c = 0; c < k_; ++c)
-      if(id[uf.find(c)] == no_index) id[uf.find(c)] = Index(next++);
-    for(Index& l : label_) l = id[uf.find(l)];
-    std::vector<Index> of_piece(k_);
-    for(Index c = 0; c < k_; ++c) of_piece[c] = id[uf.find(c)];
-    k_ = next;
-    adjacency();
-    return of_piece;
-  }
-
   std::vector<double> rms_radius()
   {
-    std::vector<double> s1(3 * k_, 0.), s2(k_, 0.), w(k_, 0.), out(k_, 0.);
+    const std::size_t k = pieces_.size();
+    std::vector<double> s1(3 * k, 0.), s2(k, 0.), w(k, 0.), out(k, 0.);
     for(Index v = 0; v < g_.number_of_vertices(); ++v)
     {
       const double* p = g_.point(v);
-      const Index c = label_[v];
+      const Index c = pieces_.label(v);
       for(int j = 0; j < 3; ++j) s1[3 * c + j] += p[j];
       s2[c] += p[0] * p[0] + p[1] * p[1] + p[2] * p[2];
       w[c] += 1;
     }
-    round_.assign(k_, 0);
-    for(std::size_t c = 0; c < k_; ++c)
+    round_.assign(pieces_.size(), 0);
+    for(std::size_t c = 0; c < pieces_.size(); ++c)
     {
       double c2 = 0, centre[3];
       for(int j = 0; j < 3; ++j) { centre[j] = s1[3 * c + j] / w[c]; c2 += centre[j] * centre[j]; }
@@ -453,10 +423,10 @@ private:
   std::vector<double> thickness(const std::vector<double>& ring_radius, double thin)
   {
     std::vector<double> out(ring_radius);
-    std::vector<Index> hops(k_, no_index), frontier, next, touched;
-    for(Index q = 0; q < k_; ++q)
+    std::vector<Index> hops(pieces_.size(), no_index), frontier, next, touched;
+    for(Index q = 0; q < pieces_.size(); ++q)
     {
-      if(degree(q) != 2 || !round_[q]) continue;
+      if(pieces_.degree(q) != 2 || !round_[q]) continue;
       const Index range = Index(std::min(1e6, std::ceil(2 * ring_radius[q] / thin)));
       frontier.assign(1, q);
       hops[q] = 0;
@@ -465,8 +435,8 @@ private:
       {
         next.clear();
         for(Index p : frontier)
-          for(const Index* b = adj_begin(p); b != adj_end(p); ++b)
-            if(hops[*b] == no_index && degree(*b) <= 2)
+          for(const Index* b = pieces_.adj_begin(p); b != pieces_.adj_end(p); ++b)
+            if(hops[*b] == no_index && pieces_.degree(*b) <= 2)
             {
               hops[*b] = h;
               touched.push_back(*b);
@@ -477,12 +447,12 @@ private:
       }
       for(Index p : touched) hops[p] = no_index;
     }
-    for(Index q = 0; q < k_; ++q)
+    for(Index q = 0; q < pieces_.size(); ++q)
     {
-      if(degree(q) <= 2) continue;
+      if(pieces_.degree(q) <= 2) continue;
       double r = std::numeric_limits<double>::infinity();
       std::vector<double> around;
-      for(const Index* b = adj_begin(q); b != adj_end(q); ++b) around.push_back(out[*b]);
+      for(const Index* b = pieces_.adj_begin(q); b != pieces_.adj_end(q); ++b) around.push_back(out[*b]);
       std::nth_element(around.begin(), around.begin() + around.size() / 2, around.end());
       r = around[around.size() / 2];
       out[q] = std::min(out[q], r);
@@ -490,44 +460,16 @@ private:
     return out;
   }
 
-  /// Pieces are adjacent when a mesh edge joins them across one band
-  /// boundary. On a coarse mesh an edge may skip a band: the pieces it joins
-  /// also meet through the band between them, and counting the skip would
-  /// close a spurious triangle.
-  void adjacency()
-  {
-    std::vector<std::array<Index, 2> > pairs;
-    for(const auto& e : g_.edge_ends)
-    {
-      const Index a = label_[e[0]], b = label_[e[1]];
-      if(a == b) continue;
-      if(!band_.empty() && std::abs(band_[e[0]] - band_[e[1]]) > 1) continue;
-      pairs.push_back({a, b});
-      pairs.push_back({b, a});
-    }
-    sort_unique(pairs);  // parallel_for.h: as 64-bit keys
-    adj_begin_.assign(k_ + 1, 0);
-    adj_.clear();
-    for(const auto& p : pairs) { ++adj_begin_[p[0] + 1]; adj_.push_back(p[1]); }
-    for(std::size_t c = 0; c < k_; ++c) adj_begin_[c + 1] += adj_begin_[c];
-  }
-  std::size_t degree(Index c) const { return adj_begin_[c + 1] - adj_begin_[c]; }
-  /// Along a chain of rings: the neighbour of ring `c` (two neighbours)
-  /// other than `from`.
-  Index next_on_chain(Index c, Index from) const
-  {
-    return adj_begin(c)[0] == from ? adj_begin(c)[1] : adj_begin(c)[0];
-  }
-  const Index* adj_begin(Index c) const { return adj_.data() + adj_begin_[c]; }
-  const Index* adj_end(Index c) const { return adj_.data() + adj_begin_[c + 1]; }
-  bool adjacent(Index a, Index b) const { return std::find(adj_begin(a), adj_end(a), b) != adj_end(a); }
-
   /// The mean local radius of every piece's vertices.
   std::vector<double> mean_radius() const
   {
-    std::vector<double> r(k_, 0.), count(k_, 0.);
-    for(Index v = 0; v < g_.number_of_vertices(); ++v) { r[label_[v]] += radius_[v]; count[label_[v]] += 1; }
-    for(std::size_t c = 0; c < k_; ++c) r[c] /= std::max(1., count[c]);
+    std::vector<double> r(pieces_.size(), 0.), count(pieces_.size(), 0.);
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+    {
+      r[pieces_.label(v)] += radius_[v];
+      count[pieces_.label(v)] += 1;
+    }
+    for(std::size_t c = 0; c < pieces_.size(); ++c) r[c] /= std::max(1., count[c]);
     return r;
   }
 
@@ -535,34 +477,34 @@ private:
   /// hangs from is a bump: it joins that piece.
   bool prune_short_ends()
   {
-    std::vector<double> vmax(k_, 0.), vmin(k_, std::numeric_limits<double>::infinity());
+    std::vector<double> vmax(pieces_.size(), 0.), vmin(pieces_.size(), std::numeric_limits<double>::infinity());
     for(Index v = 0; v < g_.number_of_vertices(); ++v)
     {
-      const Index c = label_[v];
+      const Index c = pieces_.label(v);
       vmax[c] = std::max(vmax[c], value_[v]);
       vmin[c] = std::min(vmin[c], value_[v]);
     }
     // The base of every end: centroid and RMS radius of the midpoints of
     // the edges it shares with its neighbour.
-    std::vector<double> s1(3 * k_, 0.), s2(k_, 0.), w(k_, 0.);
+    std::vector<double> s1(3 * pieces_.size(), 0.), s2(pieces_.size(), 0.), w(pieces_.size(), 0.);
     for(const auto& e : g_.edge_ends)
-      for(Index c : {label_[e[0]], label_[e[1]]})
+      for(Index c : {pieces_.label(e[0]), pieces_.label(e[1])})
       {
-        if(degree(c) != 1 || label_[e[0]] == label_[e[1]]) continue;
+        if(pieces_.degree(c) != 1 || pieces_.label(e[0]) == pieces_.label(e[1])) continue;
         double mid[3];
         for(int j = 0; j < 3; ++j) mid[j] = 0.5 * (g_.point(e[0])[j] + g_.point(e[1])[j]);
         for(int j = 0; j < 3; ++j) s1[3 * c + j] += mid[j];
         s2[c] += mid[0] * mid[0] + mid[1] * mid[1] + mid[2] * mid[2];
         w[c] += 1;
       }
-    const End_protrusion protruding(*this);
-    Union_find uf(k_);
+    const End_protrusion protruding = protrusion();
+    Union_find uf(pieces_.size());
     std::size_t merged = 0;
-    for(Index c = 0; c < k_; ++c)
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) != 1) continue;
-      const Index b = *adj_begin(c);
-      if(degree(b) == 1) continue;  // two pieces in all
+      if(pieces_.degree(c) != 1) continue;
+      const Index b = *pieces_.adj_begin(c);
+      if(pieces_.degree(b) == 1) continue;  // two pieces in all
       // The tip's height above where the end starts, in local radii: on a
       // junction, less than one is a bump; on a tube, an end shorter than a
       // cap joins the previous ring, which then holds the cap's centre.
@@ -577,9 +519,9 @@ private:
       // Long in local radii, an end next to a junction can still be the
       // outside of a bend, which joins it.
       bool bend = false;
-      if(!shallow && vmax[c] - vmin[c] >= (degree(b) == 2 ? cap : 1.0))
+      if(!shallow && vmax[c] - vmin[c] >= (pieces_.degree(b) == 2 ? cap : 1.0))
       {
-        if(degree(b) < 3) continue;
+        if(pieces_.degree(b) < 3) continue;
         double J[3], r_arm;
         Index tip;
         protruding.of(c, J, r_arm, tip, &bend);
@@ -594,182 +536,9 @@ private:
       ++merged;
     }
     if(merged == 0) return false;
-    join(uf);
+    pieces_.join(uf);
     return true;
   }
-
-  /// How far the tip of an end hanging from a junction sticks out of the
-  /// junction's largest ball and of the balls of the junction's other
-  /// neighbours' nodes, in the end's radius: the least over these balls of
-  /// the tip's distance to the centre minus the radius. The junction's ball
-  /// is centred at the deepest point climbed to from the junction's node
-  /// (or its centroid, or else its neighbours' nodes, where that is outside).
-  /// The end's radius is the radius of its cap's inscribed ball, or where
-  /// that is not found the largest of its local radii and its node's depth.
-  /// An end whose cap's centre lies within the largest of those three radii
-  /// of the skeleton's segments from the junction to its other neighbours
-  /// is a tongue along a tube: 0. Negative where it
-  /// does not apply (the neighbour is not a junction, no start point is
-  /// inside the shape, or the end has fewer than three vertices).
-  class End_protrusion
-  {
-  public:
-    /// `nodes`: the current pieces' nodes as skeleton() makes them, if at
-    /// hand (else made on first use); they must outlive this object.
-    explicit End_protrusion(const Level_set_slicing& s, const Refined_skeleton* nodes = nullptr)
-      : s_(s), given_nodes_(nodes), tip_(s.k_, no_index), r_max_(s.k_, 0.), centroid_(3 * s.k_, 0.), centre_(3 * s.k_, 0.),
-        centre_state_(s.k_, 0), node_inside_(s.k_, 0), members_(s.k_, 0.)
-    {
-      for(Index v = 0; v < s.g_.number_of_vertices(); ++v)
-      {
-        const Index c = s.label_[v];
-        if(tip_[c] == no_index || s.value_[v] > s.value_[tip_[c]]) tip_[c] = v;
-        r_max_[c] = std::max(r_max_[c], s.radius_[v]);
-        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] += s.g_.point(v)[j];
-        members_[c] += 1;
-      }
-      for(Index c = 0; c < s.k_; ++c)
-        for(int j = 0; j < 3; ++j) centroid_[3 * c + j] /= std::max(1., members_[c]);
-    }
-
-    /// The tip of piece `c`: its vertex farthest from the source.
-    Index tip(Index c) const { return tip_[c]; }
-
-    /// End `c` (one neighbour).
-    double of(Index c) const
-    {
-      double J[3], r_arm;
-      Index tip;
-      return of(c, J, r_arm, tip);
-    }
-    /// Also gives the junction's centre, the end's radius and its tip.
-    /// With `bend`, also whether the end is the outside of a bend rather
-    /// than an arm (see below); with `has_cap`, whether the centre of the
-    /// end's cap was found (else its radius is the wider one).
-    double of(Index c, double J[3], double& r_arm, Index& tip, bool* bend = nullptr, bool* has_cap_out = nullptr) const
-    {
-      if(bend) *bend = false;
-      if(has_cap_out) *has_cap_out = false;
-      const Index b = *s_.adj_begin(c);
-      // One or two vertices (a spike, the corner of a sliver) are no cap,
-      // whatever their radius says.
-      if(members_[c] < 3 || s_.degree(b) < 3 || !junction_centre(b, J)) return -1;
-      const Refined_skeleton& nodes_ = nodes();
-      double r_wide = r_max_[c];
-      if(node_inside(c)) r_wide = std::max(r_wide, s_.probe_.depth(nodes_.point(c)));
-      r_arm = r_wide;
-      tip = tip_[c];
-      const double* t = s_.g_.point(tip);
-      double out = length_between(J, t) - s_.probe_.depth(J);
-      // Where two fronts met on a tube, a tongue's tip is on the surface
-      // that the balls of the rings around already touch.
-      for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
-        if(*p != c && node_inside(*p))
-          out = std::min(out, length_between(nodes_.point(*p), t) - s_.probe_.depth(nodes_.point(*p)));
-      // The end's radius: that of its cap's inscribed ball where the cap's
-      // centre is found. Its local radii can be those of the junction
-      // (carried into a short arm from the body it leaves) or a fraction of
-      // the arm's (an oblique patch of its cap); its node can lie in the
-      // junction. They only bound the radius of a tongue, below.
-      double X[3];
-      const bool has_cap = cap_centre(c, t, J, r_arm, X);
-      if(has_cap_out) *has_cap_out = has_cap;
-      if(has_cap) r_wide = std::max(r_wide, s_.probe_.depth(X));
-      r_arm = has_cap ? s_.probe_.depth(X) : r_wide;
-      if(out < r_arm) return out / r_arm;
-      // A tongue can also lie along a tube, away from the rings: the
-      // centre of its cap is then on the tube's axis, which the skeleton
-      // already follows (segments from the junction to its other neighbours).
-      if(has_cap)
-        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
-          if(*p != c && distance_to_segment(X, J, nodes_.point(*p)) < r_wide) return 0;
-      // The outside of a bend (a rail's corner) can stick out of the balls
-      // of the junction next to it by a radius too, but its cap's centre is
-      // the bend's, on their boundary; an arm's cap's centre lies beyond
-      // them by about its radius (a stub two radii long: by one).
-      if(has_cap && bend)
-      {
-        double beyond = length_between(X, J) - s_.probe_.depth(J);
-        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p)
-          if(*p != c && node_inside(*p))
-            beyond = std::min(beyond, length_between(nodes_.point(*p), X) - s_.probe_.depth(nodes_.point(*p)));
-        *bend = beyond < 0.5 * r_arm;
-      }
-      return out / r_arm;
-    }
-
-    /// The centre of the cap of end `c` at tip `t`: climbed to
-    /// (probe_.climb_to_medial_point()) from half the end's radius inside the tip,
-    /// towards `J`, or where that start is outside (on a coarse mesh, the
-    /// tip vertex can lie on the side of the cap, the junction's centre off
-    /// the arm's axis), towards the end's node if that is inside. False if
-    /// both starts are outside, or if the climb slid along an axis (it ends
-    /// more than twice its depth from the tip).
-    bool cap_centre(Index c, const double* t, const double* J, double r_arm, double X[3]) const
-    {
-      const auto start = [&](const double* towards_point) {
-        const double towards = length_between(towards_point, t);
-        if(!(towards > 0)) return false;
-        for(int j = 0; j < 3; ++j)
-          X[j] = t[j] + std::min(0.5 * r_arm, 0.5 * towards) * (towards_point[j] - t[j]) / towards;
-        return s_.probe_.inside(X);
-      };
-      if(!start(J) && !(node_inside(c) && start(nodes().point(c)))) return false;
-      if(!s_.probe_.climb_to_medial_point(X)) return false;
-      return length_between(X, t) <= 2 * s_.probe_.depth(X);
-    }
-
-  private:
-    /// The nodes of the current pieces, made on first use.
-    const Refined_skeleton& nodes() const
-    {
-      if(given_nodes_) return *given_nodes_;
-      if(!has_nodes_) { nodes_ = s_.skeleton(); has_nodes_ = true; }
-      return nodes_;
-    }
-
-    /// Whether piece `c`'s node is inside the shape, cached.
-    bool node_inside(Index c) const
-    {
-      if(node_inside_[c] == 0) node_inside_[c] = s_.probe_.inside(nodes().point(c)) ? 1 : 2;
-      return node_inside_[c] == 1;
-    }
-
-    /// Cached per junction: 0 not yet computed, 1 found, 2 none.
-    bool junction_centre(Index b, double J[3]) const
-    {
-      if(centre_state_[b] == 0) centre_state_[b] = find_junction_centre(b, &centre_[3 * std::size_t(b)]) ? 1 : 2;
-      for(int j = 0; j < 3; ++j) J[j] = centre_[3 * std::size_t(b) + j];
-      return centre_state_[b] == 1;
-    }
-
-    bool find_junction_centre(Index b, double J[3]) const
-    {
-      const Refined_skeleton& nodes_ = nodes();
-      double best = -1;
-      auto try_from = [&](const double* p) {
-        double x[3] = {p[0], p[1], p[2]};
-        if(!s_.probe_.climb_to_medial_point(x, 2e-2)) return;
-        const double d = s_.probe_.depth(x);
-        if(d > best) { best = d; for(int j = 0; j < 3; ++j) J[j] = x[j]; }
-      };
-      try_from(nodes_.point(b));
-      if(best < 0) try_from(&centroid_[3 * std::size_t(b)]);
-      if(best < 0)
-        for(const Index* p = s_.adj_begin(b); p != s_.adj_end(b); ++p) try_from(nodes_.point(*p));
-      return best >= 0;
-    }
-
-    const Level_set_slicing& s_;
-    const Refined_skeleton* given_nodes_;
-    mutable Refined_skeleton nodes_;
-    mutable bool has_nodes_ = false;
-    std::vector<Index> tip_;
-    std::vector<double> r_max_, centroid_;
-    mutable std::vector<double> centre_;
-    mutable std::vector<char> centre_state_, node_inside_;
-    std::vector<double> members_;  // vertices per piece
-  };
 
   /// Grows the cap of tip `m` in piece `c` (the vertices above `floor_value`
   /// connected to it) into `queue`, marked `id` in `cap_of`; true if it stays
@@ -788,8 +557,8 @@ private:
       {
         if(cap_of[*p] == id) continue;
         const bool below = value_[*p] < floor_value;
-        if(below && !(strict && !own(label_[*p]))) continue;
-        if(!own(label_[*p]) || cap_of[*p] != no_index) { contained = false; break; }
+        if(below && !(strict && !own(pieces_.label(*p)))) continue;
+        if(!own(pieces_.label(*p)) || cap_of[*p] != no_index) { contained = false; break; }
         cap_of[*p] = id;
         queue.push_back(*p);
       }
@@ -806,14 +575,14 @@ private:
     std::size_t rest = 0;
     Index start = no_index;
     for(Index v = 0; v < n; ++v)
-      if(label_[v] == c && marks[v] != id) { ++rest; if(start == no_index) start = v; }
+      if(pieces_.label(v) == c && marks[v] != id) { ++rest; if(start == no_index) start = v; }
     if(start == no_index) return false;
     std::vector<char> seen(n, 0);
     std::vector<Index> queue(1, start);
     seen[start] = 1;
     for(std::size_t i = 0; i < queue.size(); ++i)
       for(const Index* p = g_.neighbours_begin(queue[i]); p != g_.neighbours_end(queue[i]); ++p)
-        if(!seen[*p] && label_[*p] == c && marks[*p] != id) { seen[*p] = 1; queue.push_back(*p); }
+        if(!seen[*p] && pieces_.label(*p) == c && marks[*p] != id) { seen[*p] = 1; queue.push_back(*p); }
     return queue.size() == rest;
   }
 
@@ -834,26 +603,27 @@ private:
     // cap (End_protrusion). On a junction, such a sliver's cap is grown like
     // that of a tip inside the junction's band, over both pieces, and the
     // end takes it.
-    std::vector<std::size_t> members(k_, 0);
-    for(Index v = 0; v < n; ++v) ++members[label_[v]];
-    std::vector<char> sliver(k_, 0);
-    for(Index c = 0; c < k_; ++c)
-      sliver[c] = degree(c) == 1 && degree(*adj_begin(c)) >= 3 && members[c] < 3;
-    std::vector<long> junction_band(k_, std::numeric_limits<long>::max());  // per sliver, the band below it
+    std::vector<std::size_t> members(pieces_.size(), 0);
+    for(Index v = 0; v < n; ++v) ++members[pieces_.label(v)];
+    std::vector<char> sliver(pieces_.size(), 0);
+    for(Index c = 0; c < pieces_.size(); ++c)
+      sliver[c] = pieces_.degree(c) == 1 && pieces_.degree(*pieces_.adj_begin(c)) >= 3 && members[c] < 3;
+    std::vector<long> junction_band(pieces_.size(), std::numeric_limits<long>::max());  // per sliver, the band below it
     for(const auto& e : g_.edge_ends)
       for(int k = 0; k < 2; ++k)
       {
-        const Index c = label_[e[k]];
-        if(sliver[c] && label_[e[1 - k]] == *adj_begin(c)) junction_band[c] = std::min(junction_band[c], band_[e[1 - k]]);
+        const Index c = pieces_.label(e[k]);
+        if(sliver[c] && pieces_.label(e[1 - k]) == *pieces_.adj_begin(c))
+          junction_band[c] = std::min(junction_band[c], pieces_.band(e[1 - k]));
       }
     std::vector<Index> cap_of(n, no_index), queue;
     std::size_t added = 0, grown = 0;
     for(Index m = 0; m < n; ++m)
     {
       if(cap_of[m] != no_index) continue;  // in a cap already (maybe of a new piece)
-      const Index c = label_[m];
+      const Index c = pieces_.label(m);
       const bool on_sliver = sliver[c] != 0;
-      if(degree(c) < 2 && !on_sliver) continue;
+      if(pieces_.degree(c) < 2 && !on_sliver) continue;
       bool peak = true;
       for(const Index* p = g_.neighbours_begin(m); p != g_.neighbours_end(m) && peak; ++p)
         peak = value_[*p] < value_[m] || (value_[*p] == value_[m] && *p > m);
@@ -861,9 +631,9 @@ private:
       // The cap down to a quarter circle below the tip; where that crosses
       // the band's lower boundary (a tip near it), the part of the cap in
       // the band's upper half, which must not touch another piece at all.
-      const Index home = on_sliver ? *adj_begin(c) : c, also = on_sliver ? c : no_index;
-      const Index id = on_sliver ? c : Index(k_ + added);
-      const double band_floor = double(on_sliver ? junction_band[c] : band_[m]) * spacing_;
+      const Index home = on_sliver ? *pieces_.adj_begin(c) : c, also = on_sliver ? c : no_index;
+      const Index id = on_sliver ? c : Index(pieces_.size() + added);
+      const double band_floor = double(on_sliver ? junction_band[c] : pieces_.band(m)) * spacing_;
       bool contained = flood_cap(m, home, id, value_[m] - cap, false, cap_of, queue, also);
       if(!contained && value_[m] - cap < band_floor)
         contained = flood_cap(m, home, id, 0.5 * (band_floor + value_[m]), true, cap_of, queue, also);
@@ -875,26 +645,25 @@ private:
         contained = false;
       }
       if(!contained) continue;
-      for(Index v : queue) label_[v] = id;
+      for(Index v : queue) pieces_.relabel(v, id);
       if(on_sliver) { sliver[c] = 0; ++grown; }
       else ++added;
     }
     if(added == 0 && grown == 0) return;
-    k_ += added;
-    adjacency();
+    pieces_.add_pieces(added);
   }
 
   bool merge_shallow_ends(const Refined_skeleton& out)
   {
     const std::vector<double> r = mean_radius();
-    const End_protrusion protruding(*this, &out);  // out: skeleton() of the current pieces
-    Union_find uf(k_);
+    const End_protrusion protruding = protrusion(&out);  // out: skeleton() of the current pieces
+    Union_find uf(pieces_.size());
     std::size_t merged = 0;
-    for(Index c = 0; c < k_; ++c)
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) != 1) continue;
-      const Index b = *adj_begin(c);
-      if(degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
+      if(pieces_.degree(c) != 1) continue;
+      const Index b = *pieces_.adj_begin(c);
+      if(pieces_.degree(b) == 1 || uf.find(b) != b || uf.find(c) != c) continue;
       // Also a leftover of that meeting: an end within a local radius of
       // the node it hangs from (a real end reaches a cap's centre beyond).
       const double rc = r[c];
@@ -904,7 +673,7 @@ private:
       ++merged;
     }
     if(merged == 0) return false;
-    join(uf);
+    pieces_.join(uf);
     return true;
   }
 
@@ -925,15 +694,15 @@ private:
   /// Returns whether any joined.
   bool join_bend_ends(Refined_skeleton& out)
   {
-    const End_protrusion protruding(*this, &out);
-    Union_find uf(k_);
-    std::vector<char> taken(k_, 0), gone(k_, 0);  // gone: an end that joins
+    const End_protrusion protruding = protrusion(&out);
+    Union_find uf(pieces_.size());
+    std::vector<char> taken(pieces_.size(), 0), gone(pieces_.size(), 0);  // gone: an end that joins
     std::size_t joined = 0;
-    for(Index c = 0; c < k_; ++c)
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) != 1) continue;
-      const Index b = *adj_begin(c);
-      if(degree(b) < 3 || taken[b]) continue;
+      if(pieces_.degree(c) != 1) continue;
+      const Index b = *pieces_.adj_begin(c);
+      if(pieces_.degree(b) < 3 || taken[b]) continue;
       double J[3], r_arm;
       Index tip;
       bool has_cap = false;
@@ -945,13 +714,13 @@ private:
     }
     if(joined == 0) return false;
     const std::vector<double> old_xyz = out.xyz;
-    const std::vector<Index> id = join(uf);
-    out.xyz.assign(3 * k_, 0.);
+    const std::vector<Index> id = pieces_.join(uf);
+    out.xyz.assign(3 * pieces_.size(), 0.);
     for(Index c = 0; c < id.size(); ++c)
       if(!gone[c])
         for(int j = 0; j < 3; ++j) out.xyz[3 * std::size_t(id[c]) + j] = old_xyz[3 * std::size_t(c) + j];
-    out.vertex_node = label_;
-    set_edges(out);
+    out.vertex_node = pieces_.labels();
+    nodes_.set_edges(out);
     return true;
   }
 
@@ -969,12 +738,12 @@ private:
   void place_arm_ends(Refined_skeleton& out) const
   {
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
-    const End_protrusion protruding(*this, &made);
-    for(Index c = 0; c < k_; ++c)
+    const End_protrusion protruding = protrusion(&made);
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) != 1) continue;
-      const Index b = *adj_begin(c);
-      if(degree(b) == 2)
+      if(pieces_.degree(c) != 1) continue;
+      const Index b = *pieces_.adj_begin(c);
+      if(pieces_.degree(b) == 2)
       {
         double y[3];
         if(tube_end_cap_centre(c, b, made, protruding, y))
@@ -990,7 +759,8 @@ private:
       if(!protruding.cap_centre(c, g_.point(tip), J, r_arm, y)) continue;
       // A node inside, deep enough and no nearer the tip than the cap's
       // centre stays (a level curve's centroid below the cap).
-      if(probe_.inside(x) && probe_.depth(x) >= 0.5 * r_arm && length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
+      if(probe_.inside(x) && probe_.depth(x) >= 0.5 * r_arm &&
+         length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
         continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
@@ -1017,17 +787,17 @@ private:
   bool merge_shallow_rings_into_junctions(const Refined_skeleton& out)
   {
     const std::vector<double> r = mean_radius();
-    Union_find uf(k_);
-    std::vector<char> touched(k_, 0);
+    Union_find uf(pieces_.size());
+    std::vector<char> touched(pieces_.size(), 0);
     std::size_t merged = 0;
-    for(Index c = 0; c < k_; ++c)
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) != 2 || touched[c]) continue;
-      const Index n0 = adj_begin(c)[0], n1 = adj_begin(c)[1];
+      if(pieces_.degree(c) != 2 || touched[c]) continue;
+      const Index n0 = pieces_.adj_begin(c)[0], n1 = pieces_.adj_begin(c)[1];
       Index junction = no_index, other = no_index;
-      if(degree(n0) >= 3 && !touched[n0]) { junction = n0; other = n1; }
-      else if(degree(n1) >= 3 && !touched[n1]) { junction = n1; other = n0; }
-      if(junction == no_index || adjacent(other, junction)) continue;
+      if(pieces_.degree(n0) >= 3 && !touched[n0]) { junction = n0; other = n1; }
+      else if(pieces_.degree(n1) >= 3 && !touched[n1]) { junction = n1; other = n0; }
+      if(junction == no_index || pieces_.adjacent(other, junction)) continue;
       const double rc = r[c];
       const double d = probe_.depth(out.point(c));
       if(d >= 0.5 * rc) continue;
@@ -1036,7 +806,7 @@ private:
       ++merged;
     }
     if(merged == 0) return false;
-    join(uf);
+    pieces_.join(uf);
     return true;
   }
 
@@ -1055,34 +825,34 @@ private:
   bool merge_nested_junctions(const Refined_skeleton& out)
   {
     const std::vector<double> r = mean_radius();
-    std::vector<double> d(k_, 0.);
-    for(Index c = 0; c < k_; ++c)
-      if(degree(c) >= 3) d[c] = probe_.inside(out.point(c)) ? probe_.depth(out.point(c)) : 0.;
+    std::vector<double> d(pieces_.size(), 0.);
+    for(Index c = 0; c < pieces_.size(); ++c)
+      if(pieces_.degree(c) >= 3) d[c] = probe_.inside(out.point(c)) ? probe_.depth(out.point(c)) : 0.;
     auto common_neighbour = [&](Index a, Index b) {
-      for(const Index* q = adj_begin(a); q != adj_end(a); ++q)
-        if(*q != b && adjacent(b, *q)) return true;
+      for(const Index* q = pieces_.adj_begin(a); q != pieces_.adj_end(a); ++q)
+        if(*q != b && pieces_.adjacent(b, *q)) return true;
       return false;
     };
     // The neighbours of c whose edge from c leaves the shape.
     auto blocked = [&](Index c, std::vector<Index>& out_of_shape) {
       out_of_shape.clear();
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
+      for(const Index* q = pieces_.adj_begin(c); q != pieces_.adj_end(c); ++q)
         if(!probe_.segment_inside(out.point(c), out.point(*q))) out_of_shape.push_back(*q);
     };
-    Union_find uf(k_);
-    std::vector<char> touched(k_, 0);
+    Union_find uf(pieces_.size());
+    std::vector<char> touched(pieces_.size(), 0);
     std::vector<Index> out_of_shape;
     std::size_t merged = 0;
-    for(Index c = 0; c < k_; ++c)
+    for(Index c = 0; c < pieces_.size(); ++c)
     {
-      if(degree(c) < 3 || touched[c]) continue;
+      if(pieces_.degree(c) < 3 || touched[c]) continue;
       const bool shallow = d[c] < 0.5 * r[c];
       blocked(c, out_of_shape);
       Index into = no_index;
-      for(const Index* p = adj_begin(c); p != adj_end(c); ++p)
+      for(const Index* p = pieces_.adj_begin(c); p != pieces_.adj_end(c); ++p)
       {
         const Index b = *p;
-        if(degree(b) < 3 || touched[b] || common_neighbour(b, c)) continue;
+        if(pieces_.degree(b) < 3 || touched[b] || common_neighbour(b, c)) continue;
         bool join = length_between(out.point(b), out.point(c)) < std::max(d[b], d[c]) || (shallow && d[b] > d[c]);
         if(!join && !out_of_shape.empty() && std::find(out_of_shape.begin(), out_of_shape.end(), b) == out_of_shape.end())
         {
@@ -1097,12 +867,12 @@ private:
       for(Index x : {into, c})
       {
         touched[x] = 1;
-        for(const Index* q = adj_begin(x); q != adj_end(x); ++q) touched[*q] = 1;
+        for(const Index* q = pieces_.adj_begin(x); q != pieces_.adj_end(x); ++q) touched[*q] = 1;
       }
       ++merged;
     }
     if(merged == 0) return false;
-    join(uf);
+    pieces_.join(uf);
     return true;
   }
 
@@ -1122,27 +892,30 @@ private:
   std::size_t split_bridging_junctions(const Refined_skeleton& out)
   {
     const std::size_t n = g_.number_of_vertices();
-    std::vector<std::vector<Index> > members(k_);
-    for(Index v = 0; v < n; ++v) members[label_[v]].push_back(v);
+    std::vector<std::vector<Index> > members(pieces_.size());
+    for(Index v = 0; v < n; ++v) members[pieces_.label(v)].push_back(v);
     std::vector<double> dist(n, std::numeric_limits<double>::infinity());
     std::vector<char> group(n, 0), reached(n, 0);
     std::size_t added = 0;
-    const std::size_t k0 = k_;
+    const std::size_t k0 = pieces_.size();
     for(Index c = 0; c < k0; ++c)
     {
-      const std::size_t deg = degree(c);
+      const std::size_t deg = pieces_.degree(c);
       if(deg < 4) continue;
       int leaving = 0;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) leaving += !probe_.segment_inside(out.point(c), out.point(*q));
+      for(const Index* q = pieces_.adj_begin(c); q != pieces_.adj_end(c); ++q)
+        leaving += !probe_.segment_inside(out.point(c), out.point(*q));
       if(leaving == 0) continue;
       // Where each neighbour touches c: the centroid of c's vertices next to it.
       std::vector<double> contact(3 * deg, 0.), weight(deg, 0.);
-      auto slot = [&](Index b) { return Index(std::find(adj_begin(c), adj_end(c), b) - adj_begin(c)); };
+      auto slot = [&](Index b) {
+        return Index(std::find(pieces_.adj_begin(c), pieces_.adj_end(c), b) - pieces_.adj_begin(c));
+      };
       for(Index v : members[c])
         for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
-          if(label_[*p] != c)
+          if(pieces_.label(*p) != c)
           {
-            const Index i = slot(label_[*p]);
+            const Index i = slot(pieces_.label(*p));
             if(i >= deg) continue;
             for(int j = 0; j < 3; ++j) contact[3 * i + j] += g_.point(v)[j];
             weight[i] += 1;
@@ -1186,9 +959,9 @@ private:
       {
         dist[v] = std::numeric_limits<double>::infinity();
         for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
-          if(label_[*p] != c)
+          if(pieces_.label(*p) != c)
           {
-            const Index i = slot(label_[*p]);
+            const Index i = slot(pieces_.label(*p));
             if(i >= deg) continue;
             touches_both = touches_both || (dist[v] == 0 && group[v] != char(side[i]));
             dist[v] = 0;
@@ -1204,7 +977,7 @@ private:
         if(top.first > dist[top.second]) continue;
         for(const Index* p = g_.neighbours_begin(top.second); p != g_.neighbours_end(top.second); ++p)
         {
-          if(label_[*p] != c) continue;
+          if(pieces_.label(*p) != c) continue;
           const double d = top.first + length(top.second, *p);
           if(d < dist[*p]) { dist[*p] = d; group[*p] = group[top.second]; heap.push(Item(d, *p)); }
         }
@@ -1222,7 +995,7 @@ private:
         reached[start] = 1;
         for(std::size_t i = 0; i < queue.size(); ++i)
           for(const Index* p = g_.neighbours_begin(queue[i]); p != g_.neighbours_end(queue[i]); ++p)
-            if(label_[*p] == c && group[*p] == h && !reached[*p]) { reached[*p] = 1; queue.push_back(*p); }
+            if(pieces_.label(*p) == c && group[*p] == h && !reached[*p]) { reached[*p] = 1; queue.push_back(*p); }
         connected = queue.size() == size;
       }
       if(!connected) continue;
@@ -1230,7 +1003,7 @@ private:
       // has. A half's node is its centroid, climbed, or, where that is not
       // in sight (a half holding a junction and a stretch of rail has its
       // centroid on the rail, away from the junction), one of the points
-      // place_junctions_in_sight() may give it (sight_candidates() of the
+      // place_junctions_in_sight() may give it (Slice_nodes::sight_candidates() of the
       // nodes it must see).
       double centre[2][3] = {{0, 0, 0}, {0, 0, 0}}, size[2] = {0, 0};
       for(Index v : members[c])
@@ -1250,8 +1023,8 @@ private:
       {
         sights.assign(1, centre[1 - h]);
         for(std::size_t i = 0; i < deg; ++i)
-          if(side[i] == h) sights.push_back(out.point(adj_begin(c)[i]));
-        sight_candidates(sights, centre[h], candidates[h]);
+          if(side[i] == h) sights.push_back(out.point(pieces_.adj_begin(c)[i]));
+        nodes_.sight_candidates(sights, centre[h], candidates[h]);
       }
       // The edges that leave the shape: per candidate, those to the
       // neighbours its half touches; per pair, plus the one between them.
@@ -1261,7 +1034,7 @@ private:
         {
           int k = 0;
           for(std::size_t i = 0; i < deg; ++i)
-            if(side[i] == h) k += !probe_.segment_inside(x.data(), out.point(adj_begin(c)[i]));
+            if(side[i] == h) k += !probe_.segment_inside(x.data(), out.point(pieces_.adj_begin(c)[i]));
           unseen[h].push_back(probe_.inside(x.data()) ? k : -1);
         }
       int best = std::numeric_limits<int>::max();
@@ -1271,482 +1044,14 @@ private:
             best = std::min(best, unseen[0][a] + unseen[1][b] +
                                     !probe_.segment_inside(candidates[0][a].data(), candidates[1][b].data()));
       if(best >= leaving) continue;
-      const Index id = Index(k_ + added);
+      const Index id = Index(pieces_.size() + added);
       for(Index v : members[c])
-        if(group[v] == 1) label_[v] = id;
+        if(group[v] == 1) pieces_.relabel(v, id);
       ++added;
     }
     if(added == 0) return 0;
-    k_ += added;
-    adjacency();
+    pieces_.add_pieces(added);
     return added;
-  }
-
-  /// A junction's climb can stop anywhere along a flat ridge (one of its
-  /// arms' axes), from where some of its edges leave the shape. Such a
-  /// junction's node moves to the deepest of these points that is inside
-  /// and sees all its neighbours' nodes: its piece's centroid, climbed, and
-  /// sight_candidates() of the neighbours' nodes, as they are and climbed;
-  /// it stays if none does.
-  void place_junctions_in_sight(Refined_skeleton& out) const
-  {
-    const std::size_t n = g_.number_of_vertices();
-    std::vector<double> centroid(3 * k_, 0.), count(k_, 0.);
-    for(Index v = 0; v < n; ++v)
-    {
-      for(int j = 0; j < 3; ++j) centroid[3 * label_[v] + j] += g_.point(v)[j];
-      count[label_[v]] += 1;
-    }
-    std::vector<double> placed(out.xyz);
-    for(Index c = 0; c < k_; ++c)
-    {
-      if(degree(c) < 3) continue;
-      auto seen = [&](const double* x) {
-        int k = 0;
-        for(const Index* q = adj_begin(c); q != adj_end(c); ++q) k += probe_.segment_inside(x, out.point(*q));
-        return k;
-      };
-      if(seen(out.point(c)) == int(degree(c))) continue;
-      std::vector<const double*> neighbours;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) neighbours.push_back(out.point(*q));
-      const std::size_t deg = neighbours.size();
-      // Candidates: the piece's centroid, climbed, and sight_candidates().
-      std::vector<std::array<double, 3> > candidates(1);
-      for(int j = 0; j < 3; ++j) candidates[0][j] = centroid[3 * c + j] / std::max(1., count[c]);
-      probe_.climb_to_medial_point(candidates[0].data());
-      sight_candidates(neighbours, out.point(c), candidates);
-      // Each also climbed: from a point in sight on an arm's side, the
-      // climb can reach the junction's centre and still see them all.
-      for(std::size_t i = 1, end = candidates.size(); i < end; ++i)
-      {
-        std::array<double, 3> x = candidates[i];
-        if(probe_.inside(x.data()) && probe_.climb_to_medial_point(x.data())) candidates.push_back(x);
-      }
-      double best_depth = -1;
-      const double* best = nullptr;
-      for(const auto& y : candidates)
-      {
-        if(!probe_.inside(y.data()) || seen(y.data()) < int(deg)) continue;
-        const double d = probe_.depth(y.data());
-        if(d > best_depth) { best = y.data(); best_depth = d; }
-      }
-      if(best != nullptr)
-        for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = best[j];
-    }
-    out.xyz.swap(placed);
-  }
-
-  /// Where the slicing's fronts run along a tube past a junction and meet on
-  /// the arm that leaves it (a T whose bar they follow), the junction's piece
-  /// lies on that arm and its climb stops on the arm's axis, a ridge, short
-  /// of the junction (genus2's T's: 0.9 of a radius down the middle bar;
-  /// genus5's rim junctions: 2.2 radii down the spokes). The junction is
-  /// where its arms' axes meet. Each arm's axis is the line fitted to the
-  /// first four of its ring nodes between 1.2 and 6 of the junction's depths
-  /// from the node (before the next junction), if they are at least two and
-  /// within 0.15 depths of it (lines of two points, always straight, only
-  /// where fewer than two arms give lines of three points or more: the
-  /// stem between genus2's T's, with 2% noise, tilts by 8 degrees); with two
-  /// arms' lines or more, the node moves
-  /// to the point nearest to them in least squares (weighted by points - 1),
-  /// with a weak pull to the node that makes it the node's projection where
-  /// the lines are parallel (a straight bar), if that point is between 0.1
-  /// and 3 depths away, inside, no shallower than the node, within a quarter
-  /// of its depth of every line and in sight of every neighbour's node. The
-  /// scale is the neighbours' deepest node where the junction's is outside
-  /// (a level curve's centroid round a bend); half of it must be met then.
-  /// The ring nodes within two depths of a moved junction were cut across
-  /// its fillet: they go to the nearest point of the segment from the
-  /// junction to the arm's first node beyond, unless that is within half a
-  /// depth of the junction (a node behind it, on the arm it sat on).
-  void place_junctions_where_arms_meet(Refined_skeleton& out) const
-  {
-    std::vector<double> placed(out.xyz);
-    std::vector<Index> moved;
-    for(Index c = 0; c < k_; ++c)
-    {
-      if(degree(c) < 3) continue;
-      const double* x0 = out.point(c);
-      // The scale: the node's depth, or where it is outside (the centroid
-      // of a level curve round a bend), the deepest of its neighbours'.
-      const bool was_inside = probe_.inside(x0);
-      double d0 = was_inside ? probe_.depth(x0) : 0.;
-      if(!was_inside)
-        for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-          if(probe_.inside(out.point(*q))) d0 = std::max(d0, probe_.depth(out.point(*q)));
-      if(!(d0 > 0)) continue;
-      std::vector<Axis_line> lines;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-      {
-        Axis_line l;
-        if(fit_arm_axis(out, c, *q, x0, d0, l)) lines.push_back(l);
-      }
-      // Two points always make a straight line: lines of two are used only
-      // where fewer than two arms give lines of three points or more.
-      if(std::count_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight >= 2; }) >= 2)
-        lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight < 2; }),
-                    lines.end());
-      if(lines.size() < 2) continue;
-      double y[3];
-      if(!nearest_point_to_lines(lines, x0, y)) continue;
-      const double shift = length_between(y, x0);
-      if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !probe_.inside(y)) continue;
-      const double dy = probe_.depth(y);
-      if(!(dy >= (was_inside ? 1. : 0.5) * d0)) continue;
-      bool meet = true;
-      for(const Axis_line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
-      bool sees = true;
-      for(const Index* q = adj_begin(c); q != adj_end(c); ++q) sees = sees && probe_.segment_inside(y, out.point(*q));
-      if(!meet || !sees) continue;
-      for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = y[j];
-      moved.push_back(c);
-    }
-    for(Index c : moved) straighten_rings_beside(c, placed);
-    out.xyz.swap(placed);
-  }
-
-  /// A line through point `m` along the unit `u`, of weight `weight`.
-  struct Axis_line
-  {
-    double m[3], u[3], weight;
-  };
-
-  /// The axis of the arm that leaves junction `c` through its neighbour
-  /// `first`: the line fitted (principal direction) to the arm's first four
-  /// ring nodes between 1.2 and 6 times `d0` from `x0`, before the next
-  /// junction, weighted by their number minus one. False where they are
-  /// fewer than two or not all within 0.15 `d0` of the line.
-  bool fit_arm_axis(const Refined_skeleton& out, Index c, Index first, const double* x0, double d0,
-                    Axis_line& l) const
-  {
-    std::vector<const double*> pts;
-    Index prev = c, cur = first;
-    for(int steps = 0; steps < 64 && cur != c; ++steps)
-    {
-      const double r = length_between(out.point(cur), x0);
-      if(r > 6 * d0 || pts.size() == 4 || degree(cur) > 2) break;
-      if(r >= 1.2 * d0) pts.push_back(out.point(cur));
-      if(degree(cur) != 2) break;
-      const Index next = next_on_chain(cur, prev);
-      prev = cur;
-      cur = next;
-    }
-    if(pts.size() < 2) return false;
-    l = {{0, 0, 0}, {0, 0, 0}, double(pts.size() - 1)};
-    for(const double* p : pts)
-      for(int j = 0; j < 3; ++j) l.m[j] += p[j] / double(pts.size());
-    double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    for(const double* p : pts)
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) cov[i][j] += (p[i] - l.m[i]) * (p[j] - l.m[j]);
-    for(int j = 0; j < 3; ++j) l.u[j] = pts.back()[j] - pts.front()[j];
-    for(int it = 0; it < 32; ++it)  // power iteration from the chord
-    {
-      double w[3] = {0, 0, 0}, len = 0;
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) w[i] += cov[i][j] * l.u[j];
-      for(double y : w) len += y * y;
-      len = std::sqrt(len);
-      if(!(len > 0)) break;
-      for(int j = 0; j < 3; ++j) l.u[j] = w[j] / len;
-    }
-    const double len = std::sqrt(l.u[0] * l.u[0] + l.u[1] * l.u[1] + l.u[2] * l.u[2]);
-    if(!(len > 0)) return false;
-    for(double& y : l.u) y /= len;
-    for(const double* p : pts)
-      if(!(distance_to_line(p, l.m, l.u) <= 0.15 * d0)) return false;
-    return true;
-  }
-
-  /// The point `y` nearest to `lines` in weighted least squares, with a
-  /// weak pull to `x0` (which makes it x0's projection on parallel lines).
-  /// False if the system is not definite (not finite input).
-  static bool nearest_point_to_lines(const std::vector<Axis_line>& lines, const double* x0, double y[3])
-  {
-    const double pull = 0.01;
-    double A[3][3] = {{pull, 0, 0}, {0, pull, 0}, {0, 0, pull}}, b[3] = {pull * x0[0], pull * x0[1], pull * x0[2]};
-    for(const Axis_line& l : lines)
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j)
-        {
-          const double P = l.weight * ((i == j ? 1. : 0.) - l.u[i] * l.u[j]);
-          A[i][j] += P;
-          b[i] += P * l.m[j];
-        }
-    const auto det3 = [](const double M[3][3]) {
-      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-    };
-    const double det = det3(A);
-    if(!(det > 0)) return false;
-    for(int k = 0; k < 3; ++k)  // Cramer's rule
-    {
-      double M[3][3];
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) M[i][j] = j == k ? b[i] : A[i][j];
-      y[k] = det3(M) / det;
-    }
-    return true;
-  }
-
-  /// The ring nodes within two depths of junction `c`, just moved to
-  /// `placed`, were cut across its fillet: along each arm, they go to the
-  /// nearest point of the segment from the junction to the arm's first node
-  /// beyond, unless that is within half a depth of the junction (a node
-  /// behind it, on the arm it sat on), if that segment is inside.
-  void straighten_rings_beside(Index c, std::vector<double>& placed) const
-  {
-    const double* y = &placed[3 * std::size_t(c)];
-    const double reach = 2 * probe_.depth(y);
-    for(const Index* q = adj_begin(c); q != adj_end(c); ++q)
-    {
-      std::vector<Index> near;
-      Index prev = c, cur = *q;
-      while(degree(cur) == 2 && cur != c && length_between(&placed[3 * std::size_t(cur)], y) <= reach)
-      {
-        near.push_back(cur);
-        const Index next = next_on_chain(cur, prev);
-        prev = cur;
-        cur = next;
-      }
-      if(near.empty() || cur == c) continue;
-      const double* z = &placed[3 * std::size_t(cur)];
-      double u[3], uu = 0;
-      for(int j = 0; j < 3; ++j)
-      {
-        u[j] = z[j] - y[j];
-        uu += u[j] * u[j];
-      }
-      if(!(uu > 0) || !probe_.segment_inside(y, z)) continue;
-      for(Index a : near)
-      {
-        double* p = &placed[3 * std::size_t(a)];
-        double t = 0;
-        for(int j = 0; j < 3; ++j) t += (p[j] - y[j]) * u[j];
-        t = std::min(1., std::max(0., t / uu));
-        if(t * std::sqrt(uu) < 0.25 * reach) continue;
-        for(int j = 0; j < 3; ++j) p[j] = y[j] + t * u[j];
-      }
-    }
-  }
-
-  /// Where a junction's node can go to see the nodes `sights`: their
-  /// geometric median (started from `start`) and, where an arm meets a
-  /// tube at right angles (a ladder's T, whose median lies in the hollow
-  /// of the corner), the point of each segment between two of them nearest
-  /// to the others' centroid (to `start`, when there are only two).
-  /// Appended to `out`.
-  void sight_candidates(const std::vector<const double*>& sights, const double* start,
-                        std::vector<std::array<double, 3> >& out) const
-  {
-    const std::size_t d = sights.size();
-    std::array<double, 3> x = {start[0], start[1], start[2]};
-    geometric_median(sights, x.data());
-    out.push_back(x);
-    for(std::size_t a = 0; a < d; ++a)
-      for(std::size_t b = a + 1; b < d; ++b)
-      {
-        double others[3] = {0, 0, 0}, ab[3], t = 0, ab2 = 0;
-        for(std::size_t i = 0; i < d; ++i)
-          if(i != a && i != b)
-            for(int j = 0; j < 3; ++j) others[j] += sights[i][j] / double(d - 2);
-        if(d == 2) for(int j = 0; j < 3; ++j) others[j] = start[j];
-        for(int j = 0; j < 3; ++j)
-        {
-          ab[j] = sights[b][j] - sights[a][j];
-          t += (others[j] - sights[a][j]) * ab[j];
-          ab2 += ab[j] * ab[j];
-        }
-        t = ab2 > 0 ? std::min(1., std::max(0., t / ab2)) : 0.;
-        for(int j = 0; j < 3; ++j) x[j] = sights[a][j] + t * ab[j];
-        out.push_back(x);
-      }
-  }
-
-  /// The point nearest to `points` in the sum of distances (Weiszfeld's
-  /// iteration, 32 steps from `x`), into `x`.
-  void geometric_median(const std::vector<const double*>& points, double x[3]) const
-  {
-    for(int it = 0; it < 32; ++it)
-    {
-      double sum[3] = {0, 0, 0}, w = 0;
-      for(const double* p : points)
-      {
-        const double d = std::max(length_between(x, p), 1e-3 * mean_edge_);
-        for(int j = 0; j < 3; ++j) sum[j] += p[j] / d;
-        w += 1 / d;
-      }
-      for(int j = 0; j < 3; ++j) x[j] = sum[j] / w;
-    }
-  }
-
-  /// 5. Nodes and edges.
-  Refined_skeleton skeleton() const
-  {
-    const std::size_t n = g_.number_of_vertices();
-    Refined_skeleton out;
-    out.vertex_node = label_;
-    // The value range of each piece's vertices.
-    std::vector<double> vmax(k_, 0.), vmin(k_, std::numeric_limits<double>::infinity());
-    for(Index v = 0; v < n; ++v)
-    {
-      const Index c = label_[v];
-      vmax[c] = std::max(vmax[c], value_[v]);
-      vmin[c] = std::min(vmin[c], value_[v]);
-    }
-    // The level of each piece's node: the middle of its band; for an end,
-    // 1.5 local radii from its tip, if the piece reaches that far.
-    std::vector<double> level(k_);
-    for(Index c = 0; c < k_; ++c)
-    {
-      level[c] = 0.5 * (vmin[c] + vmax[c]);
-      if(degree(c) != 1) continue;
-      level[c] = std::max(vmax[c] - cap, vmin[c]);
-    }
-    // Level curves: a face crossing a piece's level contributes to that
-    // piece when one of its vertices belongs to it.
-    std::vector<double> s1(3 * k_, 0.), w(k_, 0.), vc(3 * k_, 0.), vw(k_, 0.);
-    for(Index v = 0; v < n; ++v)
-    {
-      for(int j = 0; j < 3; ++j) vc[3 * label_[v] + j] += g_.point(v)[j];
-      vw[label_[v]] += 1;
-    }
-    auto lerp = [&](Index a, Index b, double x, double o[3]) {
-      for(int j = 0; j < 3; ++j) o[j] = g_.point(a)[j] + x * (g_.point(b)[j] - g_.point(a)[j]);
-    };
-    for(const auto& f : g_.triangles)
-    {
-      std::array<Index, 3> s = f;
-      std::sort(s.begin(), s.end(), [&](Index a, Index b) { return value_[a] < value_[b]; });
-      const double f0 = value_[s[0]], f1 = value_[s[1]], f2 = value_[s[2]];
-      for(int i = 0; i < 3; ++i)
-      {
-        const Index c = label_[f[i]];
-        if((i > 0 && c == label_[f[0]]) || (i > 1 && c == label_[f[1]])) continue;
-        const double t = level[c];
-        if(!(t >= f0 && t <= f2 && f2 > f0)) continue;
-        double p[3], q[3];
-        lerp(s[0], s[2], (t - f0) / (f2 - f0), p);
-        if(t < f1) lerp(s[0], s[1], (t - f0) / (f1 - f0), q);
-        else if(f2 > f1) lerp(s[1], s[2], (t - f1) / (f2 - f1), q);
-        else for(int j = 0; j < 3; ++j) q[j] = g_.point(s[1])[j];
-        const double len = length_between(p, q);
-        for(int j = 0; j < 3; ++j) s1[3 * c + j] += len * 0.5 * (p[j] + q[j]);
-        w[c] += len;
-      }
-    }
-    out.xyz.resize(3 * k_);
-    for(Index c = 0; c < k_; ++c)
-      for(int j = 0; j < 3; ++j)
-        out.xyz[3 * c + j] = w[c] > 0 ? s1[3 * c + j] / w[c] : vc[3 * c + j] / vw[c];
-    set_edges(out);
-    return out;
-  }
-
-  /// The skeleton's edges: the pieces' adjacency.
-  void set_edges(Refined_skeleton& out) const
-  {
-    out.edges.clear();
-    for(Index c = 0; c < k_; ++c)
-      for(const Index* pb = adj_begin(c); pb != adj_end(c); ++pb)
-        if(*pb > c) out.edges.push_back({c, *pb});
-  }
-
-  /// Level curves of a distance lean on a bend (the inner side is shorter),
-  /// so their centroids slide off the axis. Each node of a tube (one or two
-  /// neighbours) moves to the centroid of the mesh's section by the plane
-  /// through it orthogonal to the local axis (towards its neighbours),
-  /// taken over the faces of its piece and of its neighbours; twice, as the
-  /// axis moves with the nodes. A move that would leave the shape is not made.
-  /// With `deepest` (the last centring, once the pieces are final: node
-  /// positions steer the joins before it), a node whose centroid is less
-  /// than four fifths as deep as the deepest point of the section climbed to
-  /// from it (probe_.climb_in_plane()) takes that point instead.
-  void centre_on_cross_sections(Refined_skeleton& out, int rounds, bool deepest = false) const
-  {
-    const std::size_t n = g_.number_of_vertices();
-    // Faces of every piece (a face belongs to the pieces of its vertices).
-    std::vector<Index> begin(k_ + 1, 0), faces;
-    auto for_each_piece = [&](const std::array<Index, 3>& f, auto&& fn) {
-      const Index a = label_[f[0]], b = label_[f[1]], c = label_[f[2]];
-      fn(a);
-      if(b != a) fn(b);
-      if(c != a && c != b) fn(c);
-    };
-    for(const auto& f : g_.triangles) for_each_piece(f, [&](Index c) { ++begin[c + 1]; });
-    for(std::size_t c = 0; c < k_; ++c) begin[c + 1] += begin[c];
-    faces.resize(begin[k_]);
-    {
-      std::vector<Index> fill(begin.begin(), begin.end() - 1);
-      for(Index t = 0; t < g_.triangles.size(); ++t)
-        for_each_piece(g_.triangles[t], [&](Index c) { faces[fill[c]++] = t; });
-    }
-    const std::vector<double> piece_radius = mean_radius();
-    std::vector<Index> stamp(g_.triangles.size(), no_index);
-    for(int round = 0; round < rounds; ++round)
-    {
-      std::vector<double> moved(out.xyz);
-      for(Index c = 0; c < k_; ++c)
-      {
-        if(degree(c) == 0 || degree(c) > 2) continue;
-        const double* x = out.point(c);
-        const double* a = out.point(adj_begin(c)[0]);
-        const double* b = degree(c) == 2 ? out.point(adj_begin(c)[1]) : x;
-        double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
-        double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-        if(!(len > 0)) continue;
-        for(double& y : u) y /= len;
-        const double limit = 3 * piece_radius[c];
-        double acc[3] = {0, 0, 0}, total = 0;
-        auto section = [&](Index p) {
-          for(Index i = begin[p]; i < begin[p + 1]; ++i)
-          {
-            const Index t = faces[i];
-            if(stamp[t] == c) continue;
-            stamp[t] = c;
-            const auto& f = g_.triangles[t];
-            double h[3];
-            for(int j = 0; j < 3; ++j)
-            {
-              const double* q = g_.point(f[j]);
-              h[j] = (q[0] - x[0]) * u[0] + (q[1] - x[1]) * u[1] + (q[2] - x[2]) * u[2];
-            }
-            double ends[2][3];
-            int m = 0;
-            for(int j = 0; j < 3 && m < 2; ++j)
-            {
-              const int k = (j + 1) % 3;
-              if((h[j] < 0) == (h[k] < 0)) continue;
-              const double s = h[j] / (h[j] - h[k]);
-              for(int d = 0; d < 3; ++d) ends[m][d] = g_.point(f[j])[d] + s * (g_.point(f[k])[d] - g_.point(f[j])[d]);
-              ++m;
-            }
-            if(m < 2) continue;
-            const double mid[3] = {0.5 * (ends[0][0] + ends[1][0]), 0.5 * (ends[0][1] + ends[1][1]),
-                                   0.5 * (ends[0][2] + ends[1][2])};
-            if(!(length_between(mid, x) < limit)) continue;
-            const double l = length_between(ends[0], ends[1]);
-            for(int d = 0; d < 3; ++d) acc[d] += l * mid[d];
-            total += l;
-          }
-        };
-        section(c);
-        for(const Index* p = adj_begin(c); p != adj_end(c); ++p) section(*p);
-        if(!(total > 0)) continue;
-        const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
-        if(!probe_.inside(y)) continue;
-        // Next to a junction the plane also cuts the tube that joins there,
-        // and the centroid slides towards it, off the axis and close to the
-        // surface, while the section's deepest point near it stays on the
-        // axis. On a round section the centroid is that point already.
-        double z[3] = {y[0], y[1], y[2]};
-        const double* best = y;
-        if(deepest && probe_.climb_in_plane(z, u) && probe_.depth(z) > 1.25 * probe_.depth(y)) best = z;
-        for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
-      }
-      out.xyz.swap(moved);
-      std::fill(stamp.begin(), stamp.end(), no_index);
-    }
   }
 
   /// Where tubes meet, the centre of the largest ball inside the shape is
@@ -1761,15 +1066,13 @@ private:
   const Input_topology& topo_;
   Shape_probe probe_;
   std::function<bool()> cancelled_;
-  double spacing_ = 1, mean_edge_ = 1;
+  double spacing_ = 1, mean_edge_;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
   std::vector<Index> roots_, point_roots_, ring_roots_;
   std::vector<double> radius_, value_, ring_radius_, local_edge_;
-  std::vector<long> band_;
   std::vector<char> round_;  // per thin band piece: a round ring
-  std::vector<Index> label_;
-  std::size_t k_ = 0;
-  std::vector<Index> adj_begin_, adj_;
+  Band_pieces pieces_;
+  Slice_nodes nodes_;
 };
 
 } // namespace internal
