@@ -413,6 +413,48 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
     }
 }
 
+// A short arm on a thick tube keeps its leaf on a coarse mesh. Remeshed at
+// twice their edge length, uneven_junction_3 and uneven_junction_6 lost
+// their stub (radius 0.2 on a tube of radius 0.6; recall 0.931 and 0.960,
+// 2 of 3 and 5 of 6 leaves): the stub lay within one thin band of the
+// tube, took the tube's radius, and was sliced as a bump, until
+// narrow_arm_bases() gave the vertices of its base their inscribed ball's radius.
+// Every true leaf now has a leaf within half its radius (the stubs' within
+// 0.02 and 0.21; the farthest, uneven_junction_6's thick arm's end, 0.42).
+// Not asserted: uneven_junction_6's coarse copy still has precision 0.986
+// and node error p95 0.212, short of the 0.99 and 0.20.
+BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
+{
+  for(const char* name : {"uneven_junction_3", "uneven_junction_6"})
+  {
+    gcs_test::Shape s = catalogue_shape(name);
+    remesh(s, 2);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    BOOST_TEST_CONTEXT(name << " remeshed at 2x")
+    {
+      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+      BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
+      BOOST_TEST(e.recall >= 0.99);
+      std::vector<gcs_test::K::Point_3> leaves;
+      for(auto v : CGAL::make_range(vertices(r.skeleton)))
+        if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
+      for(const auto& p : s.skeleton)
+        for(int end = 0; end < 2; ++end)
+        {
+          const gcs_test::K::Point_3& t = end == 0 ? p.points.front() : p.points.back();
+          const auto same_point = [&](const gcs_test::Polyline_truth& q) {
+            return q.points.front() == t || q.points.back() == t;
+          };
+          if(std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1) continue;  // a junction
+          const double radius = end == 0 ? p.radius.front() : p.radius.back();
+          double nearest = std::numeric_limits<double>::infinity();
+          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+          BOOST_TEST(nearest <= 0.5 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
+        }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

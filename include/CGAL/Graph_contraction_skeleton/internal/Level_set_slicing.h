@@ -13,7 +13,9 @@
 //  2. a first distance from the root, cut into thin bands (two edges wide,
 //     wider on a fine mesh whose relief tangles them), gives rings and the
 //     local radius of every vertex: its ring's RMS radius, at most twice the
-//     depth of the ring's centre, carried along tubes into their caps;
+//     depth of the ring's centre, carried along tubes into their caps (and
+//     on a junction with an end, at most the vertex's inscribed ball where
+//     that is under half of it: a short arm's base);
 //  3. a second distance, from the middle ring of the longest chain of rings
 //     (or from the root: slice(..., from_tip)), with edges weighted by one
 //     over the local radius and smoothed, is cut into bands `spacing` wide
@@ -142,6 +144,7 @@ public:
       for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { edge += length(v, *p); ++count; }
       local_edge_[v] = count ? edge / double(count) : mean_edge_;
     }
+    narrow_arm_bases(piece_radius);
     point_roots_ = roots_;
     choose_source_rings();
     ring_roots_ = roots_;
@@ -458,6 +461,111 @@ private:
       out[q] = std::min(out[q], r);
     }
     return out;
+  }
+
+  /// A short arm can end within the thin band that crosses the body it
+  /// leaves (uneven_junction_3 remeshed at twice its edge length: a stub of
+  /// radius 0.2 on a tube of radius 0.6): its tip is an end piece on a
+  /// junction piece, and its vertices in that piece take the junction's
+  /// radius, in which the second distance finds the stub a bump. So the
+  /// vertices of such a junction piece that are nearer (along the surface,
+  /// within the piece) to the end than to its other neighbours, the arm's
+  /// base, take the radius of the largest ball inside the shape that
+  /// touches them (inscribed_ball_radius()) where that is under half the
+  /// piece's radius. (Every vertex of the piece, not only the base's: the
+  /// stub of uneven_junction_4's coarse copy was lost instead. Under 0.7 of
+  /// the radius, or always: tube_junction_4 remeshed at half its edge length
+  /// went from 1.7% to 6.9% of the diagonal from its clean skeleton.)
+  void narrow_arm_bases(const std::vector<double>& piece_radius)
+  {
+    const std::size_t n = g_.number_of_vertices();
+    std::vector<char> has_end(pieces_.size(), 0);
+    bool any = false;
+    for(Index c = 0; c < pieces_.size(); ++c)
+      if(pieces_.degree(c) == 1 && pieces_.degree(*pieces_.adj_begin(c)) >= 3)
+        any = has_end[*pieces_.adj_begin(c)] = 1;
+    if(!any) return;
+    // Per vertex of such a junction, the nearest neighbouring piece along
+    // the surface within the junction (the lowest where a vertex touches
+    // several).
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+    std::vector<double> dist(n, std::numeric_limits<double>::infinity());
+    std::vector<Index> nearest(n, no_index);
+    for(Index v = 0; v < n; ++v)
+    {
+      if(!has_end[pieces_.label(v)]) continue;
+      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+        if(pieces_.label(*p) != pieces_.label(v)) nearest[v] = std::min(nearest[v], pieces_.label(*p));
+      if(nearest[v] != no_index) { dist[v] = 0; queue.push(Item(0., v)); }
+    }
+    while(!queue.empty())
+    {
+      const Item top = queue.top();
+      queue.pop();
+      const Index v = top.second;
+      if(top.first > dist[v]) continue;
+      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+      {
+        if(pieces_.label(*p) != pieces_.label(v)) continue;
+        const double d = dist[v] + length(v, *p);
+        if(d < dist[*p]) { dist[*p] = d; nearest[*p] = nearest[v]; queue.push(Item(d, *p)); }
+      }
+    }
+    for(Index v = 0; v < n; ++v)
+    {
+      if(nearest[v] == no_index || pieces_.degree(nearest[v]) != 1) continue;
+      const double R = piece_radius[pieces_.label(v)];
+      const double ball = inscribed_ball_radius(v, R);
+      if(ball < 0.5 * R) ring_radius_[v] = std::min(ring_radius_[v], ball);
+    }
+  }
+
+  /// The radius of the largest ball inside the shape that touches vertex v
+  /// (the shrinking ball: from a ball of radius `r` tangent at v, inside,
+  /// each round shrinks it to touch the surface point closest to its
+  /// centre, until that point is on its boundary).
+  double inscribed_ball_radius(Index v, double r) const
+  {
+    double n[3] = {0, 0, 0};
+    for(Index i = g_.triangle_begin[v]; i < g_.triangle_begin[v + 1]; ++i)
+    {
+      const Index t = g_.vertex_triangles[i];
+      const auto& f = g_.triangles[t];
+      const double *p = g_.point(f[0]), *q = g_.point(f[1]), *s = g_.point(f[2]);
+      double u[3], w[3];
+      for(int m = 0; m < 3; ++m) { u[m] = q[m] - p[m]; w[m] = s[m] - p[m]; }
+      const double sign = !topo_.triangle_flipped.empty() && topo_.triangle_flipped[t] ? 1. : -1.;  // inwards
+      n[0] += sign * (u[1] * w[2] - u[2] * w[1]);
+      n[1] += sign * (u[2] * w[0] - u[0] * w[2]);
+      n[2] += sign * (u[0] * w[1] - u[1] * w[0]);
+    }
+    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    if(!(len > 0)) return r;
+    for(double& x : n) x /= len;
+    const double* p = g_.point(v);
+    Index hint = no_index;
+    for(int round = 0; round < 16; ++round)
+    {
+      double c[3], q[3];
+      for(int m = 0; m < 3; ++m) c[m] = p[m] + r * n[m];
+      probe_.closest(c, q, hint);
+      if(length_between(c, q) >= (1 - 1e-3) * r) break;
+      // On a triangle around v, the closest point is nearer than v only
+      // because the triangles are flat where the ball is round: no
+      // obstacle (shrinking would halve r forever).
+      if(std::find(g_.vertex_triangles.begin() + g_.triangle_begin[v],
+                   g_.vertex_triangles.begin() + g_.triangle_begin[v + 1], hint) !=
+         g_.vertex_triangles.begin() + g_.triangle_begin[v + 1])
+        break;
+      double pq2 = 0, along = 0;
+      for(int m = 0; m < 3; ++m) { pq2 += (q[m] - p[m]) * (q[m] - p[m]); along += (q[m] - p[m]) * n[m]; }
+      if(!(along > 0)) break;
+      const double shrunk = pq2 / (2 * along);
+      if(!(shrunk < r)) break;
+      r = shrunk;
+    }
+    return r;
   }
 
   /// The mean local radius of every piece's vertices.

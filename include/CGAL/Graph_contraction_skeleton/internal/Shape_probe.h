@@ -58,6 +58,9 @@ public:
     Index hint = no_index;
     closest_(p, q, hint);
   }
+  /// The same, the search starting from triangle `hint` (a nearby query's,
+  /// or no_index) and setting it to q's.
+  void closest(const double* p, double* q, Index& hint) const { closest_(p, q, hint); }
 
   /// Whether the segment from `a` to `b` stays inside the shape.
   bool segment_inside(const double* a, const double* b) const
