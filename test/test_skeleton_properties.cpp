@@ -420,7 +420,7 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
 // tube, took the tube's radius, and was sliced as a bump, until
 // narrow_arm_bases() gave the vertices of its base their inscribed ball's radius.
 // Every true leaf now has a leaf within half its radius (the stubs' within
-// 0.02 and 0.21; the farthest, uneven_junction_6's thick arm's end, 0.42).
+// 0.03 and 0.21; the farthest, uneven_junction_6's thick arm's end, 0.42).
 // Not asserted: uneven_junction_6's coarse copy still has precision 0.986
 // and node error p95 0.212, short of the 0.99 and 0.20.
 BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)

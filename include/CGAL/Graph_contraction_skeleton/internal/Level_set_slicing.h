@@ -552,12 +552,13 @@ private:
       probe_.closest(c, q, hint);
       if(length_between(c, q) >= (1 - 1e-3) * r) break;
       // On a triangle around v, the closest point is nearer than v only
-      // because the triangles are flat where the ball is round: no
-      // obstacle (shrinking would halve r forever).
-      if(std::find(g_.vertex_triangles.begin() + g_.triangle_begin[v],
-                   g_.vertex_triangles.begin() + g_.triangle_begin[v + 1], hint) !=
-         g_.vertex_triangles.begin() + g_.triangle_begin[v + 1])
-        break;
+      // because the triangles are flat where the ball is round (shrinking
+      // would halve r forever); on one a ring further, because noise tilts
+      // v's normal (elephant under 2% noise: a foot's end node moved by 2%
+      // of the diagonal). Neither is an obstacle.
+      bool near_v = false;
+      for(Index u : g_.triangles[hint]) near_v = near_v || u == v || g_.are_adjacent(u, v);
+      if(near_v) break;
       double pq2 = 0, along = 0;
       for(int m = 0; m < 3; ++m) { pq2 += (q[m] - p[m]) * (q[m] - p[m]); along += (q[m] - p[m]) * n[m]; }
       if(!(along > 0)) break;
