@@ -341,7 +341,7 @@ public:
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
                               [&depth](const double* p, double* q, Index& hint) { depth.closest_point(p, q, hint); },
                               [&depth](const double* a, const double* b) { return depth.crosses_surface(a, b); },
-                              [this]() { return slicing_cancelled_.load(); });
+                              [this]() { return slicing_cancelled_.load(); }, settings_.parallel);
     slicing_has_input_topology_ = false;
     for(int attempt = 0; attempt < 6 && !slicing_has_input_topology_; ++attempt)
     {

@@ -94,14 +94,18 @@ class Level_set_slicing
 public:
   /// `inside`, `closest` and `crosses`: the shape, as Shape_probe takes it;
   /// `cancelled()`, asked between steps: whether to give up (slice() then
-  /// returns an empty skeleton).
+  /// returns an empty skeleton). With `parallel`, the sections of the
+  /// tubes' nodes (Slice_nodes::centre_on_cross_sections()) and the
+  /// visibility tests of step 5's last part (subdivide_edges_near_surface())
+  /// are measured on several threads, so `crosses` must allow concurrent
+  /// calls; the result is the same either way.
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
                     const std::function<void(const double*, double*, Index&)>& closest,
                     const std::function<bool(const double*, const double*)>& crosses,
-                    const std::function<bool()>& cancelled = std::function<bool()>())
-    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled), mean_edge_(mean_edge_length(g)),
-      pieces_(g), nodes_(g, pieces_, probe_, mean_edge_)
+                    const std::function<bool()>& cancelled = std::function<bool()>(), bool parallel = false)
+    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled), parallel_(parallel),
+      mean_edge_(mean_edge_length(g)), pieces_(g), nodes_(g, pieces_, probe_, mean_edge_, parallel)
   {}
 
 
@@ -221,7 +225,7 @@ public:
       [this](const double* p, double* q) { probe_.closest(p, q); },
       [this](double* x) { return probe_.climb_to_medial_point(x); },
       [this](const double* a, const double* b) { return probe_.segment_inside(a, b); },
-      [this](const double* x, const double* p) { return probe_.sees_surface_point(x, p); });
+      [this](const double* x, const double* p) { return probe_.sees_surface_point_from_inside(x, p); }, parallel_);
     return out;
   }
 
@@ -1175,6 +1179,7 @@ private:
   const Input_topology& topo_;
   Shape_probe probe_;
   std::function<bool()> cancelled_;
+  bool parallel_;
   double spacing_ = 1, mean_edge_;
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
   std::vector<Index> roots_, point_roots_, ring_roots_;

@@ -68,14 +68,20 @@ public:
     return inside(a) && inside(b) && !crosses_(a, b);
   }
 
-  /// Whether the surface point `p` is visible from `x` (inside): the
-  /// segment from x to a point a millionth of its length short of p meets
-  /// no surface.
+  /// Whether the surface point `p` is visible from `x`: x is inside, and
+  /// the segment from x to a point a millionth of its length short of p
+  /// meets no surface.
   bool sees_surface_point(const double* x, const double* p) const
+  {
+    return inside(x) && sees_surface_point_from_inside(x, p);
+  }
+  /// The same for an `x` known to be inside. It asks no memo, so several
+  /// threads may call it at once.
+  bool sees_surface_point_from_inside(const double* x, const double* p) const
   {
     double q[3];
     for(int j = 0; j < 3; ++j) q[j] = p[j] + 1e-6 * (x[j] - p[j]);
-    return inside(x) && !crosses_(x, q);
+    return !crosses_(x, q);
   }
 
   /// Where tubes meet, the centre of the largest ball inside the shape is

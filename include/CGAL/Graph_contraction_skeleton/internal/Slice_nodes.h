@@ -16,6 +16,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Shape_probe.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 
 #include <algorithm>
@@ -32,8 +33,11 @@ class Slice_nodes
 {
 public:
   /// `mean_edge`: the mesh's mean edge length (a length scale).
-  Slice_nodes(const Surface_graph& g, const Band_pieces& pieces, const Shape_probe& probe, double mean_edge)
-    : g_(g), p_(pieces), probe_(probe), mean_edge_(mean_edge)
+  /// `parallel`: centre_on_cross_sections() measures the sections on
+  /// several threads (the result is the same).
+  Slice_nodes(const Surface_graph& g, const Band_pieces& pieces, const Shape_probe& probe, double mean_edge,
+              bool parallel)
+    : g_(g), p_(pieces), probe_(probe), mean_edge_(mean_edge), parallel_(parallel)
   {}
 
   /// The nodes of the pieces at the centroids of their level curves of
@@ -75,6 +79,17 @@ public:
     };
     for(const auto& f : g_.triangles)
     {
+      // Most faces cross no level of their pieces: they are passed over
+      // before their values are sorted.
+      const double lo = std::min({value[f[0]], value[f[1]], value[f[2]]});
+      const double hi = std::max({value[f[0]], value[f[1]], value[f[2]]});
+      bool crossed = false;
+      for(int i = 0; i < 3 && !crossed; ++i)
+      {
+        const double t = level[p_.label(f[i])];
+        crossed = t >= lo && t <= hi && hi > lo;
+      }
+      if(!crossed) continue;
       std::array<Index, 3> s = f;
       std::sort(s.begin(), s.end(), [&](Index a, Index b) { return value[a] < value[b]; });
       const double f0 = value[s[0]], f1 = value[s[1]], f2 = value[s[2]];
@@ -142,29 +157,38 @@ public:
       for(Index t = 0; t < g_.triangles.size(); ++t)
         for_each_piece(g_.triangles[t], [&](Index c) { faces[fill[c]++] = t; });
     }
-    std::vector<Index> stamp(g_.triangles.size(), no_index);
+    // Per tube node, its section's centroid and the axis: each node's own
+    // (in parallel when asked), then the moves, in order (the probe's memos
+    // are not for several threads).
+    std::vector<double> centroid(3 * p_.size()), axis(3 * p_.size());
+    std::vector<char> has_section(p_.size());
     for(int round = 0; round < rounds; ++round)
     {
-      std::vector<double> moved(out.xyz);
-      for(Index c = 0; c < p_.size(); ++c)
-      {
-        if(p_.degree(c) == 0 || p_.degree(c) > 2) continue;
+      parallel_for(p_.size(), parallel_, 1, [&](std::size_t piece) {
+        const Index c = Index(piece);
+        has_section[c] = 0;
+        if(p_.degree(c) == 0 || p_.degree(c) > 2) return;
         const double* x = out.point(c);
         const double* a = out.point(p_.adj_begin(c)[0]);
         const double* b = p_.degree(c) == 2 ? out.point(p_.adj_begin(c)[1]) : x;
         double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
         double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
-        if(!(len > 0)) continue;
+        if(!(len > 0)) return;
         for(double& y : u) y /= len;
         const double limit = 3 * piece_radius[c];
         double acc[3] = {0, 0, 0}, total = 0;
+        // The faces of pieces c, then of its neighbours; a face of a piece
+        // already gone through (one of its vertices is there) is skipped.
+        Index done[3];
+        int pieces_done = 0;
         auto section = [&](Index p) {
           for(Index i = begin[p]; i < begin[p + 1]; ++i)
           {
-            const Index t = faces[i];
-            if(stamp[t] == c) continue;
-            stamp[t] = c;
-            const auto& f = g_.triangles[t];
+            const auto& f = g_.triangles[faces[i]];
+            bool seen = false;
+            for(int k = 0; k < pieces_done && !seen; ++k)
+              seen = p_.label(f[0]) == done[k] || p_.label(f[1]) == done[k] || p_.label(f[2]) == done[k];
+            if(seen) continue;
             double h[3];
             for(int j = 0; j < 3; ++j)
             {
@@ -189,11 +213,23 @@ public:
             for(int d = 0; d < 3; ++d) acc[d] += l * mid[d];
             total += l;
           }
+          done[pieces_done++] = p;
         };
         section(c);
         for(const Index* p = p_.adj_begin(c); p != p_.adj_end(c); ++p) section(*p);
-        if(!(total > 0)) continue;
-        const double y[3] = {acc[0] / total, acc[1] / total, acc[2] / total};
+        if(!(total > 0)) return;
+        for(int d = 0; d < 3; ++d)
+        {
+          centroid[3 * std::size_t(c) + d] = acc[d] / total;
+          axis[3 * std::size_t(c) + d] = u[d];
+        }
+        has_section[c] = 1;
+      });
+      std::vector<double> moved(out.xyz);
+      for(Index c = 0; c < p_.size(); ++c)
+      {
+        if(!has_section[c]) continue;
+        const double* y = &centroid[3 * std::size_t(c)];
         if(!probe_.inside(y)) continue;
         // Next to a junction the plane also cuts the tube that joins there,
         // and the centroid slides towards it, off the axis and close to the
@@ -201,11 +237,11 @@ public:
         // axis. On a round section the centroid is that point already.
         double z[3] = {y[0], y[1], y[2]};
         const double* best = y;
-        if(deepest && probe_.climb_in_plane(z, u) && probe_.depth(z) > 1.25 * probe_.depth(y)) best = z;
+        if(deepest && probe_.climb_in_plane(z, &axis[3 * std::size_t(c)]) && probe_.depth(z) > 1.25 * probe_.depth(y))
+          best = z;
         for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
       }
       out.xyz.swap(moved);
-      std::fill(stamp.begin(), stamp.end(), no_index);
     }
   }
 
@@ -513,6 +549,7 @@ private:
   const Band_pieces& p_;
   const Shape_probe& probe_;
   double mean_edge_;
+  bool parallel_;
 };
 
 } // namespace internal

@@ -19,6 +19,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_MEDIAL_EDGE_SUBDIVISION_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 
 #include <algorithm>
@@ -51,8 +52,10 @@ namespace internal {
 /// the cut-off parts must be no larger than the patch); the split is not
 /// made if the patch is empty, takes a whole cluster, or if fewer of its
 /// vertices see the new node than saw their own (`sees_vertex(x, p)`:
-/// whether the surface point p is visible from x).
-/// Returns the number of nodes added.
+/// whether the surface point p is visible from x, a point inside; with
+/// `parallel`, called from several threads at once: on a large mesh a patch
+/// holds hundreds of thousands of vertices, and these tests were most of
+/// the slicing's time). Returns the number of nodes added.
 ///
 /// An edge whose segment leaves the shape between its two inside nodes (the
 /// outer side of a bend, the fork between two fingers) is split the same
@@ -64,8 +67,8 @@ namespace internal {
 template <class Inside, class Depth, class Closest, class Climb, class Sees, class SeesVertex>
 std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
                                          const Depth& depth, const Closest& closest, const Climb& climb,
-                                         const Sees& sees, const SeesVertex& sees_vertex, double cut = 0.3,
-                                         double ratio = 0.5)
+                                         const Sees& sees, const SeesVertex& sees_vertex, bool parallel,
+                                         double cut = 0.3, double ratio = 0.5)
 {
   const std::size_t n = g.number_of_vertices();
   auto distance = [](const double* p, const double* q) {
@@ -127,6 +130,8 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
   const std::vector<std::array<Index, 2> > edges = r.edges;
   std::vector<std::array<Index, 2> > kept;
   std::vector<Index> members, old;
+  std::vector<std::size_t> patch;  // the new cluster's vertices, as indices in `members`
+  std::vector<char> seen;          // per vertex of `patch`: whether it sees m, minus whether it saw its node
   std::size_t added = 0;
   for(const auto& e : edges)
   {
@@ -212,15 +217,19 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
           for(Index h = start[i]; h < start[i + 1]; ++h) label[order[h]] = c;
     }
     if(emptied) { undo(); keep(); continue; }
-    // The new cluster's vertices see its node no worse than their own.
-    std::size_t seen_before = 0, seen_after = 0;
+    // The new cluster's vertices see its node no worse than their own (a
+    // and b, like m, are inside). Counts: the same whatever the threads.
+    patch.clear();
     for(std::size_t i = 0; i < members.size(); ++i)
-      if(label[members[i]] == c)
-      {
-        seen_before += sees_vertex(r.point(old[i]), g.point(members[i]));
-        seen_after += sees_vertex(m, g.point(members[i]));
-      }
-    if(seen_after < seen_before) { undo(); keep(); continue; }
+      if(label[members[i]] == c) patch.push_back(i);
+    seen.assign(patch.size(), 0);
+    parallel_for(patch.size(), parallel, 256, [&](std::size_t k) {
+      const std::size_t i = patch[k];
+      seen[k] = char(int(sees_vertex(m, g.point(members[i]))) - int(sees_vertex(r.point(old[i]), g.point(members[i]))));
+    });
+    long gained = 0;
+    for(char s : seen) gained += s;
+    if(gained < 0) { undo(); keep(); continue; }
     r.xyz.insert(r.xyz.end(), m, m + 3);
     cluster[a].clear();
     cluster[b].clear();
