@@ -81,7 +81,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -281,22 +280,12 @@ private:
   /// the mean of its ends' `scale` (none: plain length).
   void dijkstra(const std::vector<double>& scale, std::vector<double>& d) const
   {
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
     d.assign(g_.number_of_vertices(), std::numeric_limits<double>::infinity());
-    for(Index r : roots_) { d[r] = 0; queue.push(Item(0., r)); }
-    while(!queue.empty())
-    {
-      const Item top = queue.top();
-      queue.pop();
-      const Index v = top.second;
-      if(top.first > d[v]) continue;
-      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
-      {
-        const double w = scale.empty() ? length(v, *p) : 2 * length(v, *p) / (scale[v] + scale[*p]);
-        if(d[v] + w < d[*p]) { d[*p] = d[v] + w; queue.push(Item(d[*p], *p)); }
-      }
-    }
+    for(Index r : roots_) d[r] = 0;
+    shortest_distances(
+      g_, roots_, d, [](Index, Index) { return true; },
+      [&](Index v, Index w) { return scale.empty() ? length(v, w) : 2 * length(v, w) / (scale[v] + scale[w]); },
+      [](Index, Index) {});
     for(double& x : d)
       if(!std::isfinite(x)) x = 0;  // isolated vertices
   }
@@ -492,30 +481,18 @@ private:
     // Per vertex of such a junction, the nearest neighbouring piece along
     // the surface within the junction (the lowest where a vertex touches
     // several).
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
     std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-    std::vector<Index> nearest(n, no_index);
+    std::vector<Index> nearest(n, no_index), sources;
     for(Index v = 0; v < n; ++v)
     {
       if(!has_end[pieces_.label(v)]) continue;
       for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
         if(pieces_.label(*p) != pieces_.label(v)) nearest[v] = std::min(nearest[v], pieces_.label(*p));
-      if(nearest[v] != no_index) { dist[v] = 0; queue.push(Item(0., v)); }
+      if(nearest[v] != no_index) { dist[v] = 0; sources.push_back(v); }
     }
-    while(!queue.empty())
-    {
-      const Item top = queue.top();
-      queue.pop();
-      const Index v = top.second;
-      if(top.first > dist[v]) continue;
-      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
-      {
-        if(pieces_.label(*p) != pieces_.label(v)) continue;
-        const double d = dist[v] + length(v, *p);
-        if(d < dist[*p]) { dist[*p] = d; nearest[*p] = nearest[v]; queue.push(Item(d, *p)); }
-      }
-    }
+    shortest_distances(
+      g_, sources, dist, [&](Index v, Index w) { return pieces_.label(v) == pieces_.label(w); },
+      [&](Index v, Index w) { return length(v, w); }, [&](Index v, Index w) { nearest[w] = nearest[v]; });
     for(Index v = 0; v < n; ++v)
     {
       if(nearest[v] == no_index || pieces_.degree(nearest[v]) != 1) continue;
@@ -1065,8 +1042,7 @@ private:
       // Nearest group along the surface, within c. A vertex next to
       // neighbours of both groups would leave a neighbour touching both
       // halves (the split would make a cycle through it): no split.
-      typedef std::pair<double, Index> Item;
-      std::priority_queue<Item, std::vector<Item>, std::greater<Item> > heap;
+      std::vector<Index> sources;
       bool touches_both = false;
       for(Index v : members[c])
       {
@@ -1080,21 +1056,12 @@ private:
             dist[v] = 0;
             group[v] = char(side[i]);
           }
-        if(dist[v] == 0) heap.push(Item(0., v));
+        if(dist[v] == 0) sources.push_back(v);
       }
       if(touches_both) continue;
-      while(!heap.empty())
-      {
-        const Item top = heap.top();
-        heap.pop();
-        if(top.first > dist[top.second]) continue;
-        for(const Index* p = g_.neighbours_begin(top.second); p != g_.neighbours_end(top.second); ++p)
-        {
-          if(pieces_.label(*p) != c) continue;
-          const double d = top.first + length(top.second, *p);
-          if(d < dist[*p]) { dist[*p] = d; group[*p] = group[top.second]; heap.push(Item(d, *p)); }
-        }
-      }
+      shortest_distances(
+        g_, sources, dist, [&](Index, Index w) { return pieces_.label(w) == c; },
+        [&](Index v, Index w) { return length(v, w); }, [&](Index v, Index w) { group[w] = group[v]; });
       // Both halves connected.
       bool connected = true;
       for(char h = 0; h < 2 && connected; ++h)

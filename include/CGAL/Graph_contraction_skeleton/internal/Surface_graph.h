@@ -13,6 +13,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
+#include <queue>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -145,6 +148,40 @@ void connected_parts(const Surface_graph& g, const std::vector<Index>& set, cons
   }
   start.push_back(Index(order.size()));
   for(Index v : order) visited[v] = 0;
+}
+
+/// Shortest distances along the edges from several sources at once
+/// (Dijkstra). On entry `dist` is 0 at the `sources` and infinite at every
+/// vertex they may reach; an edge from v to w is taken when `crossable(v, w)`
+/// holds, at the cost `cost(v, w)`. `reached(v, w)` is called whenever w's
+/// distance shrinks through v (a label to carry from the nearest source).
+/// Ties in distance pop the lower index first, so the result does not depend
+/// on the order of `sources`.
+template <class Crossable, class Cost, class Reached>
+void shortest_distances(const Surface_graph& g, const std::vector<Index>& sources, std::vector<double>& dist,
+                        const Crossable& crossable, const Cost& cost, const Reached& reached)
+{
+  using Item = std::pair<double, Index>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+  for(Index s : sources) queue.push(Item(dist[s], s));
+  while(!queue.empty())
+  {
+    const Item top = queue.top();
+    queue.pop();
+    const Index v = top.second;
+    if(top.first > dist[v]) continue;
+    for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
+    {
+      if(!crossable(v, *p)) continue;
+      const double d = dist[v] + cost(v, *p);
+      if(d < dist[*p])
+      {
+        dist[*p] = d;
+        reached(v, *p);
+        queue.push(Item(d, *p));
+      }
+    }
+  }
 }
 
 /// Number of maximal runs of neighbours of `v` for which `in_set(neighbour)`

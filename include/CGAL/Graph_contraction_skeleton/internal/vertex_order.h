@@ -19,7 +19,6 @@
 
 #include <algorithm>
 #include <array>
-#include <numeric>
 #include <vector>
 
 namespace CGAL {
@@ -81,15 +80,18 @@ inline void renumber_vertices(Surface_graph& g, Input_topology& topo, const std:
     r.neighbour_begin[w + 1] = Index(r.neighbours.size());
   }
 
+  // The triangles by key, ties in their order: a counting sort (the keys
+  // are vertex indices).
   const std::size_t m = g.triangles.size();
-  std::vector<Index> key(m), order(m);
+  std::vector<Index> key(m), order(m), first(n + 1, 0);
   for(std::size_t t = 0; t < m; ++t)
   {
     const auto& f = g.triangles[t];
     key[t] = std::min({new_index[f[0]], new_index[f[1]], new_index[f[2]]});
+    ++first[key[t] + 1];
   }
-  std::iota(order.begin(), order.end(), Index(0));
-  std::stable_sort(order.begin(), order.end(), [&key](Index a, Index b) { return key[a] < key[b]; });
+  for(std::size_t v = 0; v < n; ++v) first[v + 1] += first[v];
+  for(std::size_t t = 0; t < m; ++t) order[first[key[t]]++] = Index(t);
   r.triangles.resize(m);
   std::vector<char> flipped(topo.triangle_flipped.size());
   for(std::size_t i = 0; i < m; ++i)
