@@ -421,6 +421,11 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
 // narrow_arm_bases() gave the vertices of its base their inscribed ball's radius.
 // Every true leaf now has a leaf within half its radius (the stubs' within
 // 0.03 and 0.21; the farthest, uneven_junction_6's thick arm's end, 0.42).
+// And the junction has a node of degree 3 or more within half its radius:
+// uneven_junction_3's stayed 1.4 radii up the thick tube, 6% of the
+// diagonal from the clean skeleton, until place_junctions_where_arms_meet()
+// accepted a meeting point 0.97 times as deep as the node (now 0.03 radii
+// from the truth; uneven_junction_6's, 0.19).
 // Not asserted: uneven_junction_6's coarse copy still has precision 0.986
 // and node error p95 0.212, short of the 0.99 and 0.20.
 BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
@@ -435,9 +440,12 @@ BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
       const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
       BOOST_TEST(e.skeleton_leaves == e.truth_leaves);
       BOOST_TEST(e.recall >= 0.99);
-      std::vector<gcs_test::K::Point_3> leaves;
+      std::vector<gcs_test::K::Point_3> leaves, junctions;
       for(auto v : CGAL::make_range(vertices(r.skeleton)))
+      {
         if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
+        if(degree(v, r.skeleton) >= 3) junctions.push_back(r.skeleton[v].point);
+      }
       for(const auto& p : s.skeleton)
         for(int end = 0; end < 2; ++end)
         {
@@ -445,11 +453,14 @@ BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
           const auto same_point = [&](const gcs_test::Polyline_truth& q) {
             return q.points.front() == t || q.points.back() == t;
           };
-          if(std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1) continue;  // a junction
+          const bool junction = std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1;
           const double radius = end == 0 ? p.radius.front() : p.radius.back();
           double nearest = std::numeric_limits<double>::infinity();
-          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
-          BOOST_TEST(nearest <= 0.5 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
+          for(const auto& x : junction ? junctions : leaves)
+            nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+          BOOST_TEST(nearest <= 0.5 * radius, (junction ? "junction " : "end ")
+                                                << t << ": nearest node of its kind " << nearest / radius
+                                                << " of its radius away");
         }
     }
   }

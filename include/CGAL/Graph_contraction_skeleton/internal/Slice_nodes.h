@@ -314,8 +314,13 @@ public:
   /// to the point nearest to them in least squares (weighted by points - 1),
   /// with a weak pull to the node that makes it the node's projection where
   /// the lines are parallel (a straight bar), if that point is between 0.1
-  /// and 3 depths away, inside, no shallower than the node, within a quarter
-  /// of its depth of every line and in sight of every neighbour's node. The
+  /// and 3 depths away, inside, at least 0.95 times as deep as the node,
+  /// within a quarter of its depth of every line and in sight of every
+  /// neighbour's node. (Not shallower at all, as first written, kept
+  /// uneven_junction_3 remeshed at twice its edge length with its junction
+  /// 1.4 radii up the thick tube: the true junction, measured to the coarse
+  /// facets that bridge the arms' openings, is 0.97 times as deep as the
+  /// thick tube's axis there.) The
   /// scale is the neighbours' deepest node where the junction's is outside
   /// (a level curve's centroid round a bend); half of it must be met then.
   /// The ring nodes within two depths of a moved junction were cut across
@@ -355,7 +360,7 @@ public:
       const double shift = length_between(y, x0);
       if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !probe_.inside(y)) continue;
       const double dy = probe_.depth(y);
-      if(!(dy >= (was_inside ? 1. : 0.5) * d0)) continue;
+      if(!(dy >= (was_inside ? 0.95 : 0.5) * d0)) continue;
       bool meet = true;
       for(const Axis_line& l : lines) meet = meet && distance_to_line(y, l.m, l.u) <= 0.25 * dy;
       bool sees = true;
