@@ -105,7 +105,13 @@ public:
                     const std::function<bool()>& cancelled = std::function<bool()>(), bool parallel = false)
     : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled), parallel_(parallel),
       mean_edge_(mean_edge_length(g)), pieces_(g), nodes_(g, pieces_, probe_, mean_edge_, parallel)
-  {}
+  {
+    // The distances' edge lengths, once (per neighbour, as g_.neighbours).
+    edge_length_.resize(g_.neighbours.size());
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+      for(Index i = g_.neighbour_begin[v]; i < g_.neighbour_begin[v + 1]; ++i)
+        edge_length_[i] = length(v, g_.neighbours[i]);
+  }
 
 
   /// Steps 1 and 2: the roots and the local radius (once).
@@ -284,7 +290,9 @@ private:
     for(Index r : roots_) d[r] = 0;
     shortest_distances(
       g_, roots_, d, [](Index, Index) { return true; },
-      [&](Index v, Index w) { return scale.empty() ? length(v, w) : 2 * length(v, w) / (scale[v] + scale[w]); },
+      [&](Index v, Index w, std::size_t i) {
+        return scale.empty() ? edge_length_[i] : 2 * edge_length_[i] / (scale[v] + scale[w]);
+      },
       [](Index, Index) {});
     for(double& x : d)
       if(!std::isfinite(x)) x = 0;  // isolated vertices
@@ -492,7 +500,7 @@ private:
     }
     shortest_distances(
       g_, sources, dist, [&](Index v, Index w) { return pieces_.label(v) == pieces_.label(w); },
-      [&](Index v, Index w) { return length(v, w); }, [&](Index v, Index w) { nearest[w] = nearest[v]; });
+      [&](Index, Index, std::size_t i) { return edge_length_[i]; }, [&](Index v, Index w) { nearest[w] = nearest[v]; });
     for(Index v = 0; v < n; ++v)
     {
       if(nearest[v] == no_index || pieces_.degree(nearest[v]) != 1) continue;
@@ -1061,7 +1069,7 @@ private:
       if(touches_both) continue;
       shortest_distances(
         g_, sources, dist, [&](Index, Index w) { return pieces_.label(w) == c; },
-        [&](Index v, Index w) { return length(v, w); }, [&](Index v, Index w) { group[w] = group[v]; });
+        [&](Index, Index, std::size_t i) { return edge_length_[i]; }, [&](Index v, Index w) { group[w] = group[v]; });
       // Both halves connected.
       bool connected = true;
       for(char h = 0; h < 2 && connected; ++h)
@@ -1151,6 +1159,7 @@ private:
   static constexpr double cap = 1.5707963267948966;  // geodesic from the tip to the centre of a round cap, in radii
   std::vector<Index> roots_, point_roots_, ring_roots_;
   std::vector<double> radius_, value_, ring_radius_, local_edge_;
+  std::vector<double> edge_length_;  // per entry of g_.neighbours: the length of that edge
   std::vector<char> round_;  // per thin band piece: a round ring
   Band_pieces pieces_;
   Slice_nodes nodes_;

@@ -153,7 +153,8 @@ void connected_parts(const Surface_graph& g, const std::vector<Index>& set, cons
 /// Shortest distances along the edges from several sources at once
 /// (Dijkstra). On entry `dist` is 0 at the `sources` and infinite at every
 /// vertex they may reach; an edge from v to w is taken when `crossable(v, w)`
-/// holds, at the cost `cost(v, w)`. `reached(v, w)` is called whenever w's
+/// holds, at the cost `cost(v, w, i)`, where i is w's position in
+/// `g.neighbours` (for costs stored per neighbour). `reached(v, w)` is called whenever w's
 /// distance shrinks through v (a label to carry from the nearest source).
 /// Ties in distance pop the lower index first, so the result does not depend
 /// on the order of `sources`.
@@ -173,7 +174,7 @@ void shortest_distances(const Surface_graph& g, const std::vector<Index>& source
     for(const Index* p = g.neighbours_begin(v); p != g.neighbours_end(v); ++p)
     {
       if(!crossable(v, *p)) continue;
-      const double d = dist[v] + cost(v, *p);
+      const double d = dist[v] + cost(v, *p, std::size_t(p - g.neighbours.data()));
       if(d < dist[*p])
       {
         dist[*p] = d;
