@@ -150,7 +150,7 @@ public:
       ring_radius_[v] = piece_radius[pieces_.label(v)];
       double edge = 0;
       std::size_t count = 0;
-      for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p) { edge += length(v, *p); ++count; }
+      for(Index i = g_.neighbour_begin[v]; i < g_.neighbour_begin[v + 1]; ++i) { edge += edge_length_[i]; ++count; }
       local_edge_[v] = count ? edge / double(count) : mean_edge_;
     }
     narrow_arm_bases(piece_radius);

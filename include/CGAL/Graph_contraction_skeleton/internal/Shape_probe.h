@@ -68,15 +68,10 @@ public:
     return inside(a) && inside(b) && !crosses_(a, b);
   }
 
-  /// Whether the surface point `p` is visible from `x`: x is inside, and
-  /// the segment from x to a point a millionth of its length short of p
-  /// meets no surface.
-  bool sees_surface_point(const double* x, const double* p) const
-  {
-    return inside(x) && sees_surface_point_from_inside(x, p);
-  }
-  /// The same for an `x` known to be inside. It asks no memo, so several
-  /// threads may call it at once.
+  /// Whether the surface point `p` is visible from `x`, a point known to be
+  /// inside: the segment from x to a point a millionth of its length short
+  /// of p meets no surface. It asks no memo, so several threads may call it
+  /// at once.
   bool sees_surface_point_from_inside(const double* x, const double* p) const
   {
     double q[3];
