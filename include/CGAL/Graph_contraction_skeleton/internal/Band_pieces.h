@@ -5,6 +5,8 @@
 // connected sets of vertices with the same band number, numbered from 0,
 // and which pieces touch. The slicing joins and splits them; every change
 // rebuilds the adjacency, so that it always describes the current pieces.
+// Every piece also has an identity that changes whenever its set of vertices
+// does, for those who keep what they measured on a piece (Slice_nodes.h).
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BAND_PIECES_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BAND_PIECES_H
@@ -16,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <cstdlib>
 #include <vector>
 
@@ -46,6 +49,8 @@ public:
       if(id[r] == no_index) id[r] = Index(k_++);
       label_[v] = id[r];
     }
+    identity_.resize(k_);
+    for(std::uint64_t& i : identity_) i = next_identity_++;
     adjacency();
   }
 
@@ -76,8 +81,15 @@ public:
     for(Index c = 0; c < k_; ++c)
       if(id[uf.find(c)] == no_index) id[uf.find(c)] = Index(next++);
     for(Index& l : label_) l = id[uf.find(l)];
-    std::vector<Index> of_piece(k_);
-    for(Index c = 0; c < k_; ++c) of_piece[c] = id[uf.find(c)];
+    std::vector<Index> of_piece(k_), members(next, 0);
+    for(Index c = 0; c < k_; ++c) ++members[of_piece[c] = id[uf.find(c)]];
+    // A piece joined to none keeps its identity; a join is a new piece.
+    std::vector<std::uint64_t> identity(next);
+    for(Index c = 0; c < k_; ++c)
+      if(members[of_piece[c]] == 1) identity[of_piece[c]] = identity_[c];
+    for(Index c = 0; c < next; ++c)
+      if(members[c] > 1) identity[c] = next_identity_++;
+    identity_.swap(identity);
     k_ = next;
     adjacency();
     return of_piece;
@@ -85,11 +97,24 @@ public:
 
   /// Splitting: vertex `v` moves to piece `c`, an existing one or a new one
   /// numbered from size() on; add_pieces() then counts the new ones.
-  void relabel(Index v, Index c) { label_[v] = c; }
+  void relabel(Index v, Index c)
+  {
+    relabelled_.push_back(label_[v]);
+    relabelled_.push_back(c);
+    label_[v] = c;
+  }
   /// After relabel(): `count` new pieces, and the adjacency rebuilt.
   void add_pieces(std::size_t count)
   {
     k_ += count;
+    // New identities for the new pieces and for those that lost or gained
+    // vertices, in the order of their labels.
+    std::vector<char> changed(k_, 0);
+    for(Index c : relabelled_) changed[c] = 1;
+    relabelled_.clear();
+    identity_.resize(k_);
+    for(Index c = 0; c < k_; ++c)
+      if(changed[c] || c + count >= k_) identity_[c] = next_identity_++;
     adjacency();
   }
 
@@ -97,6 +122,9 @@ public:
   /// The piece of vertex `v`.
   Index label(Index v) const { return label_[v]; }
   const std::vector<Index>& labels() const { return label_; }
+  /// A number of piece `c` that no piece with other vertices has had or
+  /// will have (cut(), a join and a split give new ones).
+  std::uint64_t identity(Index c) const { return identity_[c]; }
   /// The band of vertex `v`, as cut().
   long band(Index v) const { return band_[v]; }
 
@@ -137,6 +165,9 @@ private:
   std::vector<long> band_;
   std::vector<Index> label_;  // per vertex, its piece
   std::size_t k_ = 0;
+  std::vector<std::uint64_t> identity_;  // per piece, see identity()
+  std::uint64_t next_identity_ = 0;
+  std::vector<Index> relabelled_;        // pieces relabel() changed, until add_pieces()
   std::vector<Index> adj_begin_, adj_;  // per piece, its neighbours: adj_[adj_begin_[c]], ...
 };
 

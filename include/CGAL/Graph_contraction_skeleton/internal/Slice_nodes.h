@@ -22,6 +22,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -141,36 +142,61 @@ public:
   void centre_on_cross_sections(Refined_skeleton& out, const std::vector<double>& piece_radius, int rounds,
                                 bool deepest = false) const
   {
-    // Faces of every piece (a face belongs to the pieces of its vertices).
-    std::vector<Index> begin(p_.size() + 1, 0), faces;
+    // Faces of every piece (a face belongs to the pieces of its vertices),
+    // listed once a section is to be measured.
+    std::vector<Index> begin, faces;
+    bool listed = false;
     auto for_each_piece = [&](const std::array<Index, 3>& f, auto&& fn) {
       const Index a = p_.label(f[0]), b = p_.label(f[1]), c = p_.label(f[2]);
       fn(a);
       if(b != a) fn(b);
       if(c != a && c != b) fn(c);
     };
-    for(const auto& f : g_.triangles) for_each_piece(f, [&](Index c) { ++begin[c + 1]; });
-    for(std::size_t c = 0; c < p_.size(); ++c) begin[c + 1] += begin[c];
-    faces.resize(begin[p_.size()]);
-    {
+    auto list_faces = [&]() {
+      listed = true;
+      begin.assign(p_.size() + 1, 0);
+      for(const auto& f : g_.triangles) for_each_piece(f, [&](Index c) { ++begin[c + 1]; });
+      for(std::size_t c = 0; c < p_.size(); ++c) begin[c + 1] += begin[c];
+      faces.resize(begin[p_.size()]);
       std::vector<Index> fill(begin.begin(), begin.end() - 1);
       for(Index t = 0; t < g_.triangles.size(); ++t)
         for_each_piece(g_.triangles[t], [&](Index c) { faces[fill[c]++] = t; });
-    }
-    // Per tube node, its section's centroid and the axis: each node's own
-    // (in parallel when asked), then the moves, in order (the probe's memos
-    // are not for several threads).
+    };
+    // Per tube node, its section's centroid and the axis: those of the
+    // memo where the section's inputs are those of an earlier call, else
+    // measured (each node's own, in parallel when asked); then the moves, in
+    // order (the probe's memos are not for several threads).
     std::vector<double> centroid(3 * p_.size()), axis(3 * p_.size());
-    std::vector<char> has_section(p_.size());
+    std::vector<char> has_section(p_.size()), measure(p_.size());
+    std::vector<Section_memo> key(p_.size());
+    std::vector<Section_memo> used;
     for(int round = 0; round < rounds; ++round)
     {
+      bool any = false;
+      for(Index c = 0; c < p_.size(); ++c)
+      {
+        has_section[c] = 0;
+        measure[c] = 0;
+        if(p_.degree(c) == 0 || p_.degree(c) > 2) continue;
+        key[c] = section_inputs(out, piece_radius, c);
+        const Section_memo* known = find_section(key[c]);
+        if(known == nullptr) { measure[c] = 1; any = true; continue; }
+        has_section[c] = known->has_section;
+        for(int d = 0; d < 3; ++d)
+        {
+          centroid[3 * std::size_t(c) + d] = known->centroid[d];
+          axis[3 * std::size_t(c) + d] = known->axis[d];
+        }
+        used.push_back(*known);
+      }
+      if(any && !listed) list_faces();
       parallel_for(p_.size(), parallel_, 1, [&](std::size_t piece) {
         const Index c = Index(piece);
-        has_section[c] = 0;
-        if(p_.degree(c) == 0 || p_.degree(c) > 2) return;
+        if(!measure[c]) return;
         const double* x = out.point(c);
         const double* a = out.point(p_.adj_begin(c)[0]);
         const double* b = p_.degree(c) == 2 ? out.point(p_.adj_begin(c)[1]) : x;
+        has_section[c] = 0;
         double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
         double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
         if(!(len > 0)) return;
@@ -225,6 +251,18 @@ public:
         }
         has_section[c] = 1;
       });
+      for(Index c = 0; c < p_.size(); ++c)
+      {
+        if(!measure[c]) continue;
+        Section_memo& m = key[c];
+        m.has_section = has_section[c];
+        for(int d = 0; d < 3; ++d)
+        {
+          m.centroid[d] = centroid[3 * std::size_t(c) + d];
+          m.axis[d] = axis[3 * std::size_t(c) + d];
+        }
+        used.push_back(m);
+      }
       std::vector<double> moved(out.xyz);
       for(Index c = 0; c < p_.size(); ++c)
       {
@@ -243,6 +281,10 @@ public:
       }
       out.xyz.swap(moved);
     }
+    // The memo keeps this call's sections: a piece that a join or a split
+    // changed gets a new identity, so older ones would never be asked again.
+    std::sort(used.begin(), used.end(), [](const Section_memo& a, const Section_memo& b) { return a.piece < b.piece; });
+    section_memo_.swap(used);
   }
 
   /// A junction's climb can stop anywhere along a flat ridge (one of its
@@ -408,6 +450,54 @@ public:
   }
 
 private:
+  /// What a tube node's section in centre_on_cross_sections() is measured
+  /// from, and what it gave: the same pieces (their identities, the
+  /// neighbours in their order), the same node and neighbours' nodes and
+  /// the same limit give the same section, to the last bit.
+  struct Section_memo
+  {
+    std::uint64_t piece = 0, neighbour[2] = {0, 0};
+    std::size_t degree = 0;
+    double x[3] = {0, 0, 0}, a[3] = {0, 0, 0}, b[3] = {0, 0, 0}, limit = 0;
+    bool has_section = false;
+    double centroid[3] = {0, 0, 0}, axis[3] = {0, 0, 0};
+
+    bool same_inputs(const Section_memo& o) const
+    {
+      if(piece != o.piece || degree != o.degree || limit != o.limit) return false;
+      for(std::size_t i = 0; i < degree; ++i)
+        if(neighbour[i] != o.neighbour[i]) return false;
+      for(int d = 0; d < 3; ++d)
+        if(x[d] != o.x[d] || a[d] != o.a[d] || b[d] != o.b[d]) return false;
+      return true;
+    }
+  };
+
+  // The inputs of tube node c's section (one or two neighbours).
+  Section_memo section_inputs(const Refined_skeleton& out, const std::vector<double>& piece_radius, Index c) const
+  {
+    Section_memo m;
+    m.piece = p_.identity(c);
+    m.degree = p_.degree(c);
+    for(std::size_t i = 0; i < m.degree; ++i) m.neighbour[i] = p_.identity(p_.adj_begin(c)[i]);
+    const double* x = out.point(c);
+    const double* a = out.point(p_.adj_begin(c)[0]);
+    const double* b = m.degree == 2 ? out.point(p_.adj_begin(c)[1]) : x;
+    for(int d = 0; d < 3; ++d) { m.x[d] = x[d]; m.a[d] = a[d]; m.b[d] = b[d]; }
+    m.limit = 3 * piece_radius[c];
+    return m;
+  }
+
+  // The memo's entry with the inputs of `key`, or null.
+  const Section_memo* find_section(const Section_memo& key) const
+  {
+    auto less = [](const Section_memo& m, std::uint64_t piece) { return m.piece < piece; };
+    for(auto it = std::lower_bound(section_memo_.begin(), section_memo_.end(), key.piece, less);
+        it != section_memo_.end() && it->piece == key.piece; ++it)
+      if(it->same_inputs(key)) return &*it;
+    return nullptr;
+  }
+
   /// A line through point `m` along the unit `u`, of weight `weight`.
   struct Axis_line
   {
@@ -555,6 +645,7 @@ private:
   const Shape_probe& probe_;
   double mean_edge_;
   bool parallel_;
+  mutable std::vector<Section_memo> section_memo_;  // the last centring's sections, by piece identity
 };
 
 } // namespace internal
