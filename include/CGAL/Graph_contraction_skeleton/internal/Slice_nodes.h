@@ -196,7 +196,6 @@ public:
         const double* x = out.point(c);
         const double* a = out.point(p_.adj_begin(c)[0]);
         const double* b = p_.degree(c) == 2 ? out.point(p_.adj_begin(c)[1]) : x;
-        has_section[c] = 0;
         double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
         double len = std::sqrt(u[0] * u[0] + u[1] * u[1] + u[2] * u[2]);
         if(!(len > 0)) return;
