@@ -26,7 +26,8 @@ endfunction()
 
 gcs_add_test_binary(test_skeleton_properties generated_shapes ground_truth cgal_meshes reproducibility)
 gcs_add_test_binary(test_api_and_inputs mesh_types_and_kernels mcf_compatibility parameters_and_steps
-                    unusual_input tool_inputs evaluation topology_certificate lloyd_clustering)
+                    unusual_input tool_inputs evaluation topology_certificate lloyd_clustering
+                    slicing_pieces)
 set_tests_properties(test_api_and_inputs.tool_inputs PROPERTIES FIXTURES_SETUP tool_inputs)
 
 # The tool, once per input format, and its refusals.

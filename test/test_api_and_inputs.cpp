@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <limits>
 #include <map>
@@ -1187,6 +1188,65 @@ BOOST_AUTO_TEST_CASE(compact_moves_lengthen_the_boundary_by_one_edge_at_most)
       BOOST_TEST(simple.largest_growth > 1);    // which simple moves do not
     }
   }
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The slicing reuses what it measured on a piece while the piece's identity
+// is unchanged (Slice_nodes.h): an identity must never stand for two
+// different vertex sets, and every change of a piece must renew it.
+BOOST_AUTO_TEST_SUITE(slicing_pieces)
+
+BOOST_AUTO_TEST_CASE(a_piece_keeps_its_identity_exactly_while_its_vertices_stay)
+{
+  using gcs::internal::Index;
+  gcs::internal::Surface_graph g;
+  gcs::internal::Input_topology topo;
+  surface_graph_of(gcs_test::torus().mesh, g, topo);
+  g.index_edges();  // the pieces' adjacency reads the edges
+  const std::size_t n = g.number_of_vertices();
+  gcs::internal::Band_pieces pieces(g);
+  std::vector<long> band(n);
+  for(Index v = 0; v < n; ++v) band[v] = long(std::floor(4 * g.point(v)[0]));
+  // Every identity seen so far, with its vertex set; returns how many of
+  // the current pieces' identities are new.
+  std::map<std::uint64_t, std::vector<Index> > seen;
+  auto new_identities = [&]() {
+    std::map<std::uint64_t, std::vector<Index> > now;
+    for(Index v = 0; v < n; ++v) now[pieces.identity(pieces.label(v))].push_back(v);
+    BOOST_TEST(now.size() == pieces.size());  // one identity per piece
+    std::size_t fresh = 0;
+    for(const auto& entry : now)
+    {
+      const auto known = seen.find(entry.first);
+      if(known == seen.end()) { seen.insert(entry); ++fresh; }
+      else BOOST_TEST((known->second == entry.second));  // same identity, same vertices
+    }
+    return fresh;
+  };
+  pieces.cut(band);
+  BOOST_TEST_REQUIRE(pieces.size() >= 4u);
+  BOOST_TEST(new_identities() == pieces.size());
+  // Two neighbours joined: one new piece, the others as they were.
+  Index a = 0;
+  while(a < pieces.size() && pieces.degree(a) == 0) ++a;
+  BOOST_TEST_REQUIRE(a < pieces.size());
+  gcs::internal::Union_find uf(pieces.size());
+  uf.unite(a, pieces.adj_begin(a)[0]);
+  pieces.join(uf);
+  BOOST_TEST(new_identities() == 1u);
+  // Half of a piece's vertices moved to a new piece: both are new.
+  std::vector<Index> members;
+  for(Index v = 0; v < n; ++v)
+    if(pieces.label(v) == pieces.label(0)) members.push_back(v);
+  BOOST_TEST_REQUIRE(members.size() >= 2u);
+  const Index added = Index(pieces.size());
+  for(std::size_t i = 0; i < members.size() / 2; ++i) pieces.relabel(members[i], added);
+  pieces.add_pieces(1);
+  BOOST_TEST(new_identities() == 2u);
+  // A new cut, even into the same bands: all new.
+  pieces.cut(band);
+  BOOST_TEST(new_identities() == pieces.size());
 }
 
 BOOST_AUTO_TEST_SUITE_END()
