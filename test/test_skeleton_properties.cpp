@@ -466,6 +466,33 @@ BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
   }
 }
 
+// The slicing's source ring lies in the body of thin_tube_on_body. On coarse
+// copies the body, taken for a tongue where two fronts met, joined the
+// tube's base, round after round, and what was left had its node up the
+// tube: the body had no node (recall 0.13 at 1.5 times the edge length,
+// 0.28 at 2.5). Such an end now takes its medial point (place_arm_ends()).
+// Not checked here, and measured in doc/quality_history.md: at twice the
+// edge length the body is sliced obliquely and the skeleton leaves the
+// tube's axis where it enters the body (recall 0.87); and on every copy the
+// lower part of the tube maps to the body's node.
+BOOST_AUTO_TEST_CASE(a_thick_body_below_a_thin_tube_keeps_its_node)
+{
+  for(double factor : {1.0, 1.5, 2.5})
+  {
+    gcs_test::Shape s = catalogue_shape("thin_tube_on_body");
+    if(factor != 1.0) remesh(s, factor);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    BOOST_TEST_CONTEXT("thin_tube_on_body remeshed at " << factor << "x")
+    {
+      const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+      BOOST_TEST(e.recall >= 0.99);
+      BOOST_TEST(e.precision >= 0.99);
+      BOOST_TEST(e.node_error_mean <= 0.06);
+      BOOST_TEST(e.node_error_p95 <= 0.20);
+    }
+  }
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(cgal_meshes)

@@ -38,7 +38,8 @@
 //     local axis; an end's node the centroid of the level curve a quarter
 //     circle (pi/2 local radii) below its tip, a round cap's centre (a
 //     short arm's end, or a tube's end next to a ring: the centre of its
-//     cap's inscribed ball); a
+//     cap's inscribed ball; an end holding the source whose node lies near
+//     the surface: the medial point above its centroid); a
 //     junction's node climbs the distance to the surface to the deepest
 //     point it reaches, or, if some of its edges leave the shape from there,
 //     moves where it sees all its neighbours; an end on a junction that
@@ -751,6 +752,15 @@ private:
     pieces_.add_pieces(added);
   }
 
+  /// Per piece, whether it holds a vertex the current distance starts
+  /// from (roots_).
+  std::vector<char> holds_source() const
+  {
+    std::vector<char> out(pieces_.size(), 0);
+    for(Index v : roots_) out[pieces_.label(v)] = 1;
+    return out;
+  }
+
   bool merge_shallow_ends(const Refined_skeleton& out)
   {
     const std::vector<double> r = mean_radius();
@@ -833,19 +843,43 @@ private:
   /// were 0.25 radii short of it, and 0.6 on its copy remeshed at twice its
   /// edge length). A fat end on a thin ring (a body on a thin tube) is no
   /// cap.
+  ///
+  /// An end next to a ring that holds the distance's source and whose node
+  /// lies less than half its radius deep takes the medial point climbed to
+  /// from the centroid of its vertices (from its node where that centroid
+  /// is outside). Its level curve is no guide: its values rise from inside
+  /// it towards the ring it hangs from as well as towards its tip. On a
+  /// thick body below a thin tube (thin_tube_on_body) the source ring lies
+  /// in the body; the body's bottom, where its thin bands have small radii,
+  /// took it for a tongue where two fronts met (merge_shallow_ends()), the
+  /// body joined the tube's base, and the piece that made did so again,
+  /// round after round. What was left had its node at its level curve, up
+  /// the tube: on the copies remeshed at 1.5, 2.5 and 3 times the edge
+  /// length the body had no node (recall 0.13-0.28).
   void place_arm_ends(Refined_skeleton& out) const
   {
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
     const End_protrusion protruding = protrusion(&made);
+    const std::vector<char> source = holds_source();
+    const std::vector<double> r = mean_radius();
     for(Index c = 0; c < pieces_.size(); ++c)
     {
       if(pieces_.degree(c) != 1) continue;
       const Index b = *pieces_.adj_begin(c);
       if(pieces_.degree(b) == 2)
       {
+        double* x = &out.xyz[3 * std::size_t(c)];
         double y[3];
         if(tube_end_cap_centre(c, b, made, protruding, y))
-          for(int j = 0; j < 3; ++j) out.xyz[3 * std::size_t(c) + j] = y[j];
+          for(int j = 0; j < 3; ++j) x[j] = y[j];
+        else if(source[c] && probe_.depth(x) < 0.5 * r[c])
+        {
+          centroid_of_piece(c, y);
+          if(probe_.climb_to_medial_point(y))
+            for(int j = 0; j < 3; ++j) x[j] = y[j];
+          else
+            probe_.climb_to_medial_point(x);
+        }
         continue;
       }
       double J[3];
@@ -862,6 +896,20 @@ private:
         continue;
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
+  }
+
+  /// The centroid of piece `c`'s vertices, into `x`.
+  void centroid_of_piece(Index c, double x[3]) const
+  {
+    double count = 0;
+    for(int j = 0; j < 3; ++j) x[j] = 0;
+    for(Index v = 0; v < g_.number_of_vertices(); ++v)
+      if(pieces_.label(v) == c)
+      {
+        for(int j = 0; j < 3; ++j) x[j] += g_.point(v)[j];
+        count += 1;
+      }
+    for(int j = 0; j < 3; ++j) x[j] /= std::max(1., count);
   }
 
   /// The centre of the cap of tube end `c`, next to ring `b`, into `y`, if
