@@ -103,8 +103,8 @@ struct Time_breakdown
   double graph_rebuild = 0;         ///< line 8: the skeleton graph from the clusters
   double topology_certificate = 0;  ///< certificate, repairs and the topology checks of contraction
   double refinement = 0;            ///< slicing into rings, node placement and the visible mapping; with
-                                    ///< `Parallel_tag` the slicing runs beside the iterations, and only
-                                    ///< the wait for it after them is counted
+                                    ///< `Parallel_tag` all three run beside the iterations, and only the
+                                    ///< wait for them after the iterations is counted
   double total = 0;
 };
 
@@ -262,9 +262,13 @@ public:
   /// iterations, on another thread, and used once they have converged or
   /// stalled in every attempt (it is cancelled if they were stopped by the
   /// callback or the iteration limit); run sequentially, it is made after
-  /// them, in the same cases. The result is the same either way. The time
-  /// breakdown's `refinement` counts the wall time after the iterations:
-  /// waiting for the slicing, adopting it and the visible mapping.
+  /// them, in the same cases. The result is the same either way. So is the
+  /// slicing made reliable (Reliable_slicing: nodes inside, the visible
+  /// mapping, nodes on edges for blind vertices), which reads nothing the
+  /// iterations write either. The time breakdown's `refinement` counts the
+  /// wall time after the iterations: waiting for the slicing, adopting it
+  /// and the converged graph's own placement (and, without a slicing to
+  /// output, its visible mapping).
   void run(Skeletonization_report& report)
   {
     {
@@ -281,9 +285,14 @@ public:
     {
       Scoped_stopwatch watch(time_.refinement);
       report.nodes_relocated = place_nodes_inside();
-      report.nodes_relocated += refine();
-      report.vertices_remapped = map_to_visible_nodes();
-      report.nodes_added_on_edges = add_nodes_on_edges_for_blind_vertices();
+      if(refine())
+      {
+        report.nodes_relocated += reliable_.nodes_relocated;
+        report.vertices_remapped = reliable_.vertices_remapped;
+        report.nodes_added_on_edges = reliable_.nodes_added_on_edges;
+      }
+      else
+        report.vertices_remapped = map_converged_graph_to_visible_nodes();
     }
     {
       Scoped_stopwatch watch(time_.topology_certificate);
@@ -300,32 +309,17 @@ public:
   /// converged graph is output. Where the iterations stalled in every
   /// attempt, the slicing is kept on the same condition, checked against
   /// the input's genus (it is then the only skeleton with that topology).
-  /// Returns the number of refined nodes that had to be moved inside.
-  std::size_t refine()
+  /// What is output is the slicing made reliable (make_reliable()). Returns
+  /// whether there is a refined skeleton.
+  bool refine()
   {
     has_refined_ = false;
-    if(!may_refine()) return 0;
+    if(!may_refine()) return false;
     if(!sliced_) slice_surface();
-    if(!slicing_has_input_topology_) return 0;
-    refined_ = slicing_;
-    std::vector<char> closed(refined_.number_of_nodes(), 1);
-    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
-      if(!topo_.is_closed(topo_.component[v])) closed[refined_.vertex_node[v]] = 0;
+    if(!slicing_has_input_topology_) return false;
+    refined_ = reliable_.skeleton;
     has_refined_ = true;
-    const std::size_t moved = move_nodes_inside(surface_, refined_.vertex_node, closed, depth(), normal_,
-                                                1e-9 * mean_edge_, refined_.xyz);
-    std::vector<Index> moved_nodes;
-    for(Index a = 0; a < refined_.number_of_nodes(); ++a)
-      for(int j = 0; j < 3; ++j)
-        if(refined_.xyz[3 * std::size_t(a) + j] != slicing_.xyz[3 * std::size_t(a) + j])
-        {
-          moved_nodes.push_back(a);
-          break;
-        }
-    refined_visibility_ = slicing_visibility_;
-    update_node_visibility(refined_visibility_, moved_nodes, surface_, closed_vertices(), refined_.xyz, depth(),
-                           refined_.vertex_node);
-    return moved;
+    return true;
   }
 
   /// The slicing, made once: from the source rings, else from the extreme
@@ -354,13 +348,66 @@ public:
       }
       slicing_has_input_topology_ = has_input_topology(slicing_);
     }
-    // The visibility tests of the visible mapping, ahead of time, beside
-    // the iterations when parallel; refine() redoes those of the nodes it
-    // moves inside.
-    if(slicing_has_input_topology_)
-      slicing_visibility_ = node_visibility(surface_, closed_vertices(), slicing_.xyz, depth, settings_.parallel,
-                                            slicing_.vertex_node);
+    if(slicing_has_input_topology_) reliable_ = make_reliable(slicing_);
     sliced_ = true;
+  }
+
+  /// The slicing as it is output (refine()), with the report's counts.
+  struct Reliable_slicing
+  {
+    Refined_skeleton skeleton;
+    std::size_t nodes_relocated = 0;       ///< nodes that had to be moved inside
+    std::size_t vertices_remapped = 0;     ///< by the visible mapping
+    std::size_t nodes_added_on_edges = 0;  ///< for vertices that saw no node
+  };
+
+  /// The slicing made reliable, in three steps that read only the surface,
+  /// the slicing and the depth queries (so slice_surface() takes them
+  /// beside the iterations when parallel):
+  ///  - on closed components, every node that is not strictly inside moves
+  ///    inside (node_placement.h);
+  ///  - a vertex that does not see its piece's node goes to a neighbouring
+  ///    cluster whose node it sees, clusters staying connected
+  ///    (visible_mapping.h);
+  ///  - vertices that still see no node get nodes on their node's edges,
+  ///    where they see them (edge_nodes_for_blind_vertices.h); then the
+  ///    blind vertices next to the new nodes' clusters may join them.
+  Reliable_slicing make_reliable(const Refined_skeleton& slicing) const
+  {
+    Reliable_slicing out;
+    Refined_skeleton& r = out.skeleton;
+    r = slicing;
+    const Interior_depth& depth = this->depth();
+    const std::vector<char>& closed_vertex = closed_vertices();
+    std::vector<char> closed(r.number_of_nodes(), 1);
+    for(Index v = 0; v < surface_.number_of_vertices(); ++v)
+      if(!closed_vertex[v]) closed[r.vertex_node[v]] = 0;
+    out.nodes_relocated = move_nodes_inside(surface_, r.vertex_node, closed, depth, normal_, 1e-9 * mean_edge_, r.xyz);
+    // The visibility tests of the visible mapping: of every node, then
+    // again of those just moved inside.
+    Node_visibility visibility = node_visibility(surface_, closed_vertex, slicing.xyz, depth, settings_.parallel,
+                                                 slicing.vertex_node);
+    std::vector<Index> moved_nodes;
+    for(Index a = 0; a < r.number_of_nodes(); ++a)
+      for(int j = 0; j < 3; ++j)
+        if(r.xyz[3 * std::size_t(a) + j] != slicing.xyz[3 * std::size_t(a) + j])
+        {
+          moved_nodes.push_back(a);
+          break;
+        }
+    update_node_visibility(visibility, moved_nodes, surface_, closed_vertex, r.xyz, depth, r.vertex_node);
+    std::vector<char> still_blind;  // per vertex, after the visible mapping: sees no node of its own
+    out.vertices_remapped = map_vertices_to_visible_nodes(surface_, closed_vertex, r.xyz, depth, settings_.parallel,
+                                                          r.vertex_node, &visibility, &still_blind);
+    out.nodes_added_on_edges = add_edge_nodes_for_blind_vertices(surface_, still_blind, depth, settings_.parallel, r);
+    if(out.nodes_added_on_edges > 0)
+    {
+      const Node_visibility known =
+        node_visibility_of_blind(surface_, r.xyz, depth, settings_.parallel, r.vertex_node, still_blind);
+      map_vertices_to_visible_nodes(surface_, closed_vertex, r.xyz, depth, settings_.parallel, r.vertex_node, &known,
+                                    &still_blind);
+    }
+    return out;
   }
 
   /// Per vertex, whether its component is closed: made once, by the first
@@ -374,42 +421,19 @@ public:
     return closed_vertex_;
   }
 
-  /// The refined map made reliable (visible_mapping.h): a vertex that does
-  /// not see its piece's node goes to a neighbouring cluster whose node it
-  /// sees, clusters staying connected. Returns the number of vertices
-  /// reassigned.
   /// Without a refined skeleton, the map of the graph that is output (the
-  /// clusters) is remapped in a copy, `converged_map_`.
-  std::size_t map_to_visible_nodes()
+  /// clusters) made reliable in a copy, `converged_map_`: a vertex that does
+  /// not see its cluster's node goes to a neighbouring cluster whose node it
+  /// sees, clusters staying connected (visible_mapping.h). Returns the number
+  /// of vertices reassigned.
+  std::size_t map_converged_graph_to_visible_nodes()
   {
-    still_blind_.clear();
     const std::vector<char>& closed = closed_vertices();
-    if(has_refined_)
-      return map_vertices_to_visible_nodes(surface_, closed, refined_.xyz, depth(), settings_.parallel,
-                                           refined_.vertex_node, &refined_visibility_, &still_blind_);
     std::vector<double> points(3 * G_.number_of_nodes());
     for(Index a = 0; a < G_.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
     converged_map_ = clustering_.labels();
     return map_vertices_to_visible_nodes(surface_, closed, points, depth(), settings_.parallel, converged_map_);
-  }
-
-  /// After the visible mapping, the refined skeleton's vertices that still
-  /// see no node get nodes on their node's edges, where they see them
-  /// (edge_nodes_for_blind_vertices.h); then the blind vertices next to the
-  /// new nodes' clusters may join them (map_vertices_to_visible_nodes()).
-  /// Returns the number of nodes added.
-  std::size_t add_nodes_on_edges_for_blind_vertices()
-  {
-    if(!has_refined_) return 0;
-    const std::size_t added =
-      add_edge_nodes_for_blind_vertices(surface_, still_blind_, depth(), settings_.parallel, refined_);
-    if(added == 0) return 0;
-    const Node_visibility known = node_visibility_of_blind(surface_, refined_.xyz, depth(), settings_.parallel,
-                                                           refined_.vertex_node, still_blind_);
-    map_vertices_to_visible_nodes(surface_, closed_vertices(), refined_.xyz, depth(), settings_.parallel,
-                                  refined_.vertex_node, &known, &still_blind_);
-    return added;
   }
 
   /// Whether the slicing may be output: with a positive node spacing, once
@@ -1037,15 +1061,13 @@ private:
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
   std::vector<double> node_points_;  // set by place_nodes_inside()
-  Refined_skeleton refined_;         // set by refine()
+  Refined_skeleton refined_;         // set by refine(): reliable_'s skeleton
   bool has_refined_ = false;
   Refined_skeleton slicing_;              // slice_surface()'s result, once sliced_
   bool sliced_ = false;
   std::atomic<bool> slicing_cancelled_{false};  // see run() and slice_surface()
   bool slicing_has_input_topology_ = false;
-  Node_visibility slicing_visibility_;  // of slicing_'s nodes, if it has the input topology
-  Node_visibility refined_visibility_;  // the same, after refine() moved nodes inside
-  std::vector<char> still_blind_;        // per vertex, after the visible mapping: sees no node of its own
+  Reliable_slicing reliable_;  // made reliable, if slicing_ has the input topology
   mutable std::once_flag closed_made_;
   mutable std::vector<char> closed_vertex_;  // see closed_vertices()
   std::vector<Index> converged_map_;  // set by run() when nothing is refined: the clusters, made reliable
