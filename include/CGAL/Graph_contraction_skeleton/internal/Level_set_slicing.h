@@ -861,7 +861,7 @@ private:
     const Refined_skeleton made = out;  // skeleton() of the current pieces, before the moves
     const End_protrusion protruding = protrusion(&made);
     const std::vector<char> source = holds_source();
-    const std::vector<double> r = mean_radius();
+    std::vector<double> r;  // mean_radius(), made for the first end holding the source
     for(Index c = 0; c < pieces_.size(); ++c)
     {
       if(pieces_.degree(c) != 1) continue;
@@ -871,15 +871,18 @@ private:
         double* x = &out.xyz[3 * std::size_t(c)];
         double y[3];
         if(tube_end_cap_centre(c, b, made, protruding, y))
-          for(int j = 0; j < 3; ++j) x[j] = y[j];
-        else if(source[c] && probe_.depth(x) < 0.5 * r[c])
         {
-          centroid_of_piece(c, y);
-          if(probe_.climb_to_medial_point(y))
-            for(int j = 0; j < 3; ++j) x[j] = y[j];
-          else
-            probe_.climb_to_medial_point(x);
+          for(int j = 0; j < 3; ++j) x[j] = y[j];
+          continue;
         }
+        if(!source[c]) continue;
+        if(r.empty()) r = mean_radius();
+        if(probe_.depth(x) >= 0.5 * r[c]) continue;
+        centroid_of_piece(c, y);
+        if(probe_.climb_to_medial_point(y))
+          for(int j = 0; j < 3; ++j) x[j] = y[j];
+        else
+          probe_.climb_to_medial_point(x);
         continue;
       }
       double J[3];
