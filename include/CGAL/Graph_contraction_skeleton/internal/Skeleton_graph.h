@@ -80,9 +80,15 @@ struct Skeleton_graph
                                                 out.push_back(t);
                                               });
 
-    // Essential triangles: 3-cliques of G that no face realises.
+    // Essential triangles: 3-cliques of G that no face realises. The loops
+    // below meet the cliques in lexicographic order, the order of the
+    // sorted `inessential`: one pass along it tells them apart, where a
+    // binary search per clique took half of this function's time on the
+    // mesh's own graph.
     essential.clear();
     graph.triangles.clear();
+    graph.triangles.reserve(inessential.size());
+    auto face = inessential.cbegin();
     for(Index a = 0; a < k; ++a)
       for(const Index* pb = graph.neighbours_begin(a); pb != graph.neighbours_end(a); ++pb)
       {
@@ -102,8 +108,8 @@ struct Skeleton_graph
             {
               const std::array<Index, 3> t = {a, b, c};
               graph.triangles.push_back(t);
-              if(!std::binary_search(inessential.begin(), inessential.end(), t))
-                essential.push_back(t);
+              while(face != inessential.cend() && *face < t) ++face;
+              if(face == inessential.cend() || *face != t) essential.push_back(t);
             }
             ++pa; ++qb;
           }
