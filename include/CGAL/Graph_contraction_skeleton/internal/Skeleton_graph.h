@@ -51,7 +51,10 @@ struct Skeleton_graph
       clustering.centroid(c, &graph.xyz[3 * std::size_t(c)]);
     }
 
-    // Edges: one per pair of clusters joined by a mesh edge.
+    // Edges: one per pair of clusters joined by a mesh edge. Mesh edges and
+    // faces come grouped by vertex, so a pair or triple is often the one
+    // just collected: it is not collected twice (the sets are the same,
+    // with less to sort).
     using Pair = std::array<Index, 2>;
     using Triple = std::array<Index, 3>;
     const bool identity = is_identity(label, k);
@@ -61,7 +64,9 @@ struct Skeleton_graph
                                             [&](std::size_t e, std::vector<Pair>& out) {
                                               const Index a = label[surface.edge_ends[e][0]];
                                               const Index b = label[surface.edge_ends[e][1]];
-                                              if(a != b) out.push_back({std::min(a, b), std::max(a, b)});
+                                              if(a == b) return;
+                                              const Pair p = {std::min(a, b), std::max(a, b)};
+                                              if(out.empty() || out.back() != p) out.push_back(p);
                                             });
     graph.set_edges_unordered(k, edges);
     for(Index c = 0; c < k; ++c)
@@ -77,7 +82,7 @@ struct Skeleton_graph
                                                 Triple t = {label[f[0]], label[f[1]], label[f[2]]};
                                                 if(t[0] == t[1] || t[1] == t[2] || t[0] == t[2]) return;
                                                 std::sort(t.begin(), t.end());
-                                                out.push_back(t);
+                                                if(out.empty() || out.back() != t) out.push_back(t);
                                               });
 
     // Essential triangles: 3-cliques of G that no face realises. The loops
