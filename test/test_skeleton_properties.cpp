@@ -413,6 +413,44 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
     }
 }
 
+// The same for arms that leave a junction as one piece, with no ring
+// between: their node, the centroid of a level curve below the cap, was
+// kept wherever it lay deep enough, up to half a radius short of the cap's
+// centre, by an amount that changed with the mesh (tube_junction_5: 0.33
+// radii on the clean mesh, 0.50 remeshed at 0.5x; tube_junction_4
+// remeshed at 2x: 0.74). place_arm_ends() now moves such an end to its
+// cap's centre as it does a tube's end next to a ring (now at most 0.09
+// and 0.03 radii on tube_junction_5).
+BOOST_AUTO_TEST_CASE(arm_ends_beside_a_junction_at_their_caps_centres)
+{
+  for(const double factor : {0., 0.5})
+  {
+    gcs_test::Shape s = catalogue_shape("tube_junction_5");
+    if(factor > 0) remesh(s, factor);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    BOOST_TEST_CONTEXT("tube_junction_5" << (factor > 0 ? " remeshed at 0.5x" : ""))
+    {
+      check_truth_targets(against_truth(s, r.skeleton));
+      std::vector<gcs_test::K::Point_3> leaves;
+      for(auto v : CGAL::make_range(vertices(r.skeleton)))
+        if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
+      for(const auto& p : s.skeleton)
+        for(int end = 0; end < 2; ++end)
+        {
+          const gcs_test::K::Point_3& t = end == 0 ? p.points.front() : p.points.back();
+          const auto same_point = [&](const gcs_test::Polyline_truth& q) {
+            return q.points.front() == t || q.points.back() == t;
+          };
+          if(std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1) continue;  // the junction
+          const double radius = end == 0 ? p.radius.front() : p.radius.back();
+          double nearest = std::numeric_limits<double>::infinity();
+          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+          BOOST_TEST(nearest <= 0.2 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
+        }
+    }
+  }
+}
+
 // A short arm on a thick tube keeps its leaf on a coarse mesh. Remeshed at
 // twice their edge length, uneven_junction_3 and uneven_junction_6 lost
 // their stub (radius 0.2 on a tube of radius 0.6; recall 0.931 and 0.960,

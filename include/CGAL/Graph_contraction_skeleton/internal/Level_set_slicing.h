@@ -896,7 +896,15 @@ private:
       // centre stays (a level curve's centroid below the cap).
       if(probe_.inside(x) && probe_.depth(x) >= 0.5 * r_arm &&
          length_between(x, g_.point(tip)) >= length_between(y, g_.point(tip)))
+      {
+        // Unless the arm is a tube whose cap's centre lies within a radius
+        // of that node, as a ring's does (tube_end_cap_centre()), and a
+        // quarter of a radius beyond it at least: then the end is at the
+        // centre, wherever the coarseness of the mesh put the level curve.
+        if(tube_end_cap_centre(c, x, protruding, y) && length_between(x, y) > 0.25 * probe_.depth(x))
+          for(int j = 0; j < 3; ++j) x[j] = y[j];
         continue;
+      }
       for(int j = 0; j < 3; ++j) x[j] = y[j];
     }
   }
@@ -920,12 +928,28 @@ private:
   bool tube_end_cap_centre(Index c, Index b, const Refined_skeleton& made, const End_protrusion& protruding,
                            double y[3]) const
   {
-    const double* ring = made.point(b);
-    if(!probe_.inside(ring)) return false;
-    const double d = probe_.depth(ring);
-    if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), ring, d, y) || !probe_.inside(y)) return false;
+    return tube_end_cap_centre(c, made.point(b), made.point(c), protruding, y);
+  }
+
+  /// The same with the end's own node `x` on the tube's axis in place of
+  /// a ring's node.
+  bool tube_end_cap_centre(Index c, const double x[3], const End_protrusion& protruding, double y[3]) const
+  {
+    return tube_end_cap_centre(c, x, x, protruding, y);
+  }
+
+  /// The centre of end `c`'s cap, into `y`, if the end is a tube's: seen
+  /// from `axis`, a point inside on the tube's axis, the centre is about as
+  /// deep (half to one and a half times), within that depth of the end's
+  /// node `node`, and in sight.
+  bool tube_end_cap_centre(Index c, const double* axis, const double* node, const End_protrusion& protruding,
+                           double y[3]) const
+  {
+    if(!probe_.inside(axis)) return false;
+    const double d = probe_.depth(axis);
+    if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), axis, d, y) || !probe_.inside(y)) return false;
     const double dy = probe_.depth(y);
-    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(made.point(c), y) <= d && probe_.segment_inside(y, ring);
+    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(node, y) <= d && probe_.segment_inside(y, axis);
   }
 
   /// Where a thin arm leaves a thick junction, the bands that cross the
