@@ -165,6 +165,40 @@ gcs::Ground_truth_evaluation skeletonize_against_truth(const std::string& name)
   return against_truth(s, r.skeleton);
 }
 
+/// An end of one of a shape's true polylines: its point, the shape's radius
+/// there, and whether several polylines meet there (a junction).
+struct True_end
+{
+  gcs_test::K::Point_3 point;
+  double radius;
+  bool junction;
+};
+
+/// Every end of every true polyline of `s`, once per polyline it ends.
+std::vector<True_end> true_ends(const gcs_test::Shape& s)
+{
+  std::vector<True_end> out;
+  for(const auto& p : s.skeleton)
+    for(int end = 0; end < 2; ++end)
+    {
+      const gcs_test::K::Point_3& t = end == 0 ? p.points.front() : p.points.back();
+      const auto ends_there = [&](const gcs_test::Polyline_truth& q) {
+        return q.points.front() == t || q.points.back() == t;
+      };
+      out.push_back({t, end == 0 ? p.radius.front() : p.radius.back(),
+                     std::count_if(s.skeleton.begin(), s.skeleton.end(), ends_there) > 1});
+    }
+  return out;
+}
+
+/// The distance from `t` to the nearest of `points` (infinity if none).
+double nearest_distance(const gcs_test::K::Point_3& t, const std::vector<gcs_test::K::Point_3>& points)
+{
+  double nearest = std::numeric_limits<double>::infinity();
+  for(const auto& x : points) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+  return nearest;
+}
+
 /// The ground-truth targets: node error mean at most 6% and 95th
 /// percentile at most 20% of the local radius, recall and precision at
 /// least 0.99; with `leaves`, as many leaves as the truth.
@@ -405,8 +439,7 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
         {
           const gcs_test::K::Point_3& t = end == 0 ? truth.points.front() : truth.points.back();
           const double radius = end == 0 ? truth.radius.front() : truth.radius.back();
-          double nearest = std::numeric_limits<double>::infinity();
-          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
+          const double nearest = nearest_distance(t, leaves);
           BOOST_TEST(nearest <= 0.2 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
         }
       }
@@ -415,8 +448,8 @@ BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
 
 // The same for arms that leave a junction as one piece, with no ring
 // between: their node, the centroid of a level curve below the cap, was
-// kept wherever it lay deep enough, up to half a radius short of the cap's
-// centre, by an amount that changed with the mesh (tube_junction_5: 0.33
+// kept wherever it lay deep enough, short of the cap's centre by an amount
+// that changed with the mesh (tube_junction_5: 0.33
 // radii on the clean mesh, 0.50 remeshed at 0.5x; tube_junction_4
 // remeshed at 2x: 0.74). place_arm_ends() now moves such an end to its
 // cap's centre as it does a tube's end next to a ring (now at most 0.09
@@ -434,19 +467,13 @@ BOOST_AUTO_TEST_CASE(arm_ends_beside_a_junction_at_their_caps_centres)
       std::vector<gcs_test::K::Point_3> leaves;
       for(auto v : CGAL::make_range(vertices(r.skeleton)))
         if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
-      for(const auto& p : s.skeleton)
-        for(int end = 0; end < 2; ++end)
-        {
-          const gcs_test::K::Point_3& t = end == 0 ? p.points.front() : p.points.back();
-          const auto same_point = [&](const gcs_test::Polyline_truth& q) {
-            return q.points.front() == t || q.points.back() == t;
-          };
-          if(std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1) continue;  // the junction
-          const double radius = end == 0 ? p.radius.front() : p.radius.back();
-          double nearest = std::numeric_limits<double>::infinity();
-          for(const auto& x : leaves) nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
-          BOOST_TEST(nearest <= 0.2 * radius, "end " << t << ": nearest leaf " << nearest / radius << " of its radius away");
-        }
+      for(const True_end& t : true_ends(s))
+      {
+        if(t.junction) continue;
+        const double nearest = nearest_distance(t.point, leaves);
+        BOOST_TEST(nearest <= 0.2 * t.radius,
+                   "end " << t.point << ": nearest leaf " << nearest / t.radius << " of its radius away");
+      }
     }
   }
 }
@@ -484,22 +511,13 @@ BOOST_AUTO_TEST_CASE(short_arms_on_coarse_meshes)
         if(degree(v, r.skeleton) == 1) leaves.push_back(r.skeleton[v].point);
         if(degree(v, r.skeleton) >= 3) junctions.push_back(r.skeleton[v].point);
       }
-      for(const auto& p : s.skeleton)
-        for(int end = 0; end < 2; ++end)
-        {
-          const gcs_test::K::Point_3& t = end == 0 ? p.points.front() : p.points.back();
-          const auto same_point = [&](const gcs_test::Polyline_truth& q) {
-            return q.points.front() == t || q.points.back() == t;
-          };
-          const bool junction = std::count_if(s.skeleton.begin(), s.skeleton.end(), same_point) > 1;
-          const double radius = end == 0 ? p.radius.front() : p.radius.back();
-          double nearest = std::numeric_limits<double>::infinity();
-          for(const auto& x : junction ? junctions : leaves)
-            nearest = std::min(nearest, std::sqrt(CGAL::squared_distance(x, t)));
-          BOOST_TEST(nearest <= 0.5 * radius, (junction ? "junction " : "end ")
-                                                << t << ": nearest node of its kind " << nearest / radius
-                                                << " of its radius away");
-        }
+      for(const True_end& t : true_ends(s))
+      {
+        const double nearest = nearest_distance(t.point, t.junction ? junctions : leaves);
+        BOOST_TEST(nearest <= 0.5 * t.radius, (t.junction ? "junction " : "end ")
+                                                  << t.point << ": nearest node of its kind "
+                                                  << nearest / t.radius << " of its radius away");
+      }
     }
   }
 }
