@@ -109,10 +109,13 @@ const char* const quick_cgal[] = {"elephant"};
 // The clean meshes whose noisy and remeshed copies are run, by their row name.
 // The generated ones' copies are also measured against the ground truth: the
 // stars with a stub two radii long and the thin tube on a thick body are where
-// noise or a coarser mesh most easily costs or adds an arm.
+// noise or a coarser mesh most easily costs or adds an arm; two ladders
+// (loops_1, a square ring, and loops_5) are where the corners and T
+// junctions move from copy to copy.
 const char* const perturbed_bases[] = {"elephant",          "knot1",             "genus2",
                                        "tube_junction_4",   "trefoil_knot",      "uneven_junction_3",
-                                       "uneven_junction_5", "uneven_junction_6", "thin_tube_on_body"};
+                                       "uneven_junction_5", "uneven_junction_6", "thin_tube_on_body",
+                                       "loops_1",           "loops_5"};
 
 struct Perturbation
 {
