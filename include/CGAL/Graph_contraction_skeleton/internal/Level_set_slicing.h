@@ -901,7 +901,7 @@ private:
         // of that node, as a ring's does (tube_end_cap_centre()), and a
         // quarter of a radius beyond it at least: then the end is at the
         // centre, wherever the coarseness of the mesh put the level curve.
-        if(tube_end_cap_centre(c, x, protruding, y) && length_between(x, y) > 0.25 * probe_.depth(x))
+        if(tube_end_cap_centre(c, x, x, protruding, y) && length_between(x, y) > 0.25 * probe_.depth(x))
           for(int j = 0; j < 3; ++j) x[j] = y[j];
         continue;
       }
@@ -931,17 +931,10 @@ private:
     return tube_end_cap_centre(c, made.point(b), made.point(c), protruding, y);
   }
 
-  /// The same with the end's own node `x` on the tube's axis in place of
-  /// a ring's node.
-  bool tube_end_cap_centre(Index c, const double x[3], const End_protrusion& protruding, double y[3]) const
-  {
-    return tube_end_cap_centre(c, x, x, protruding, y);
-  }
-
   /// The centre of end `c`'s cap, into `y`, if the end is a tube's: seen
-  /// from `axis`, a point inside on the tube's axis, the centre is about as
-  /// deep (half to one and a half times), within that depth of the end's
-  /// node `node`, and in sight.
+  /// from `axis`, a point inside on the tube's axis (a ring's node, or the
+  /// end's own), the centre is about as deep (half to one and a half
+  /// times), within that depth of the end's node `node`, and in sight.
   bool tube_end_cap_centre(Index c, const double* axis, const double* node, const End_protrusion& protruding,
                            double y[3]) const
   {
