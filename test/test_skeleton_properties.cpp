@@ -283,7 +283,7 @@ BOOST_AUTO_TEST_CASE(short_arm_kept_under_noise)
 // Where a ladder's rung meets its rail, the slicing's pieces lean across
 // the corner and an edge between two of them cut the inside of the corner,
 // off both axes: on loops_2, recall 0.978 and precision 0.9945, before
-// subdivide_edges_near_surface() gave such an edge a node at the corner's
+// split_edges_off_the_medial_axis() gave such an edge a node at the corner's
 // centre (with a cluster of its own: check_closed_shape's guarantees).
 // The rail's node next to the middle T sat in the corner too, 0.62 local
 // radii off the axis (node error p95 0.623, mean 0.067), its section's
@@ -325,7 +325,7 @@ BOOST_AUTO_TEST_CASE(no_edge_across_a_ladders_cell)
 // An edge between two inside nodes can leave the shape (the outer side of
 // a bend, across a ladder's corner): on loops_7 one of 70 edges did
 // (precision 0.9953), before
-// subdivide_edges_near_surface() split such edges too, with a node climbed
+// split_edges_off_the_medial_axis() split such edges too, with a node climbed
 // from just inside the surface below the edge (the tests and cluster of an
 // edge that cuts a corner, but the node's distance to the edge).
 BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
@@ -346,6 +346,36 @@ BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
 // on loops_2 remeshed at half its edge length one (p95 0.406), before
 // join_bend_ends() joined such ends to their junction once the nodes were
 // placed (the junction's node, climbed to the bend's medial point, stays).
+// Where the pieces lean less than across a corner, the edge between two of
+// them stays deep but runs beside the axis, off it by a fraction of the
+// radius, and on which side changes with the mesh: the skeletons of the
+// torus remeshed at 0.5x and at 2x lay 2.39% and 2.34% of the diagonal from
+// the clean mesh's, tube_junction_6's remeshed at 2x 4.98%, the issue's
+// limit being 2%, before split_edges_off_the_medial_axis() split such an
+// edge where the climb from it ends away from it (0.92%, 0.51%, 1.00%).
+BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
+{
+  for(const char* name : {"torus", "tube_junction_6"})
+  {
+    gcs_test::Shape clean = catalogue_shape(name);
+    const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
+    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(clean.mesh);
+    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                                      CGAL::square(box.zmax() - box.zmin()));
+    for(const double factor : {0.5, 2.})
+    {
+      gcs_test::Shape s = catalogue_shape(name);
+      remesh(s, factor);
+      const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+      BOOST_TEST_CONTEXT(name << " remeshed at " << factor << "x")
+      {
+        const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
+        BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+      }
+    }
+  }
+}
+
 BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
 {
   for(const char* name : {"loops_1", "loops_3", "loops_7", "loops_2 remeshed"})

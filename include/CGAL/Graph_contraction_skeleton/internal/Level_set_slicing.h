@@ -49,8 +49,9 @@
 //     the segments from there along the arms; last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
-//     own, and so does an edge that leaves the shape, the climb starting
-//     just inside the surface below it (medial_edge_subdivision.h).
+//     own, and so does an edge beside the axis, where that climb ends away
+//     from it, and an edge that leaves the shape, the climb starting just
+//     inside the surface below it (medial_edge_subdivision.h).
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries
@@ -96,7 +97,7 @@ public:
   /// `cancelled()`, asked between steps: whether to give up (slice() then
   /// returns an empty skeleton). With `parallel`, the sections of the
   /// tubes' nodes (Slice_nodes::centre_on_cross_sections()) and the
-  /// visibility tests of step 5's last part (subdivide_edges_near_surface())
+  /// visibility tests of step 5's last part (split_edges_off_the_medial_axis())
   /// are measured on several threads, so `crosses` must allow concurrent
   /// calls; the result is the same either way.
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
@@ -225,7 +226,7 @@ public:
     nodes_.centre_on_cross_sections(out, mean_radius(), 1, true);
     for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
     nodes_.place_junctions_where_arms_meet(out);
-    subdivide_edges_near_surface(
+    split_edges_off_the_medial_axis(
       g_, out, [this](const double* p) { return probe_.inside(p); },
       [this](const double* p) { return probe_.depth(p); },
       [this](const double* p, double* q) { probe_.closest(p, q); },

@@ -2,7 +2,8 @@
 // SPDX-License-Identifier: LGPL-3.0-or-later
 //
 // Algorithm 1, line 7 (refinement), the last step: an edge that cuts a
-// corner, or leaves the shape, gets a node on the medial axis.
+// corner, runs beside the medial axis, or leaves the shape, gets a node on
+// the medial axis.
 //
 // Where a tube meets another at a right angle (a ladder's rung on its rail,
 // a rectangular loop's corner), the slicing's pieces can lean across the
@@ -10,7 +11,11 @@
 // side of the corner, close to the surface, away from both tubes' axes.
 // Such an edge is split by a new node: from the point of the edge nearest to
 // the surface, the climb to the deepest point (away from the closest
-// surface point) reaches the corner's centre. The new node takes the
+// surface point) reaches the corner's centre. Where the pieces lean less,
+// the edge stays deep but runs beside the axis, off it by a fraction of the
+// radius, on a side that changes from one copy of a mesh to the next (a
+// ring's bend, a ladder's corner); the same climb then ends on the axis,
+// away from the edge, and splits it too. The new node takes the
 // vertices of the edge's two pieces that lie nearer to it than to their own
 // node (one connected patch), so every node keeps a non-empty connected
 // cluster.
@@ -39,7 +44,9 @@ namespace internal {
 /// times the lesser depth of its two nodes. (Where a tube turns a corner the
 /// edge's least depth is under a quarter of its ends'; at the saddle where
 /// two thick parts fuse it is nearer one half, and a node there comes and
-/// goes under 1% noise: `cut` = 0.3 tells them apart.) The new node is where
+/// goes under 1% noise: `cut` = 0.3 tells them apart.) So is an edge beside
+/// the medial axis: where the climb from that point ends more than
+/// `off_axis` times the lesser depth from the edge. The new node is where
 /// `climb(x)` (towards a local maximum of the depth; false if x is outside),
 /// repeated while it gains, takes that point; it is kept only if it is
 /// inside (`inside(p)`) at least `ratio` times as deep as that lesser
@@ -65,10 +72,10 @@ namespace internal {
 /// (the medial point of a bend lies farther from an edge that leaves it);
 /// the new edges then stay inside.
 template <class Inside, class Depth, class Closest, class Climb, class Sees, class SeesVertex>
-std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
+std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
                                          const Depth& depth, const Closest& closest, const Climb& climb,
                                          const Sees& sees, const SeesVertex& sees_vertex, bool parallel,
-                                         double cut = 0.3, double ratio = 0.5)
+                                         double cut = 0.3, double ratio = 0.5, double off_axis = 0.15)
 {
   const std::size_t n = g.number_of_vertices();
   auto distance = [](const double* p, const double* q) {
@@ -144,7 +151,7 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     double m[3];
     const double least = least_depth(A.data(), B.data(), 9, m);
     if(!(least >= 0) && !start_inside_below_outside_part(A.data(), B.data(), reference, m)) { keep(); continue; }
-    if(least >= cut * reference) { keep(); continue; }
+    const bool near_surface = !(least >= cut * reference);
     // A climb takes steps of at most a quarter of its start's depth: from
     // near the surface, it takes several.
     bool climbed = true;
@@ -159,6 +166,7 @@ std::size_t subdivide_edges_near_surface(const Surface_graph& g, Refined_skeleto
     for(int j = 0; j < 3; ++j) { ab[j] = B[j] - A[j]; am[j] = m[j] - A[j]; l2 += ab[j] * ab[j]; t += ab[j] * am[j]; }
     double foot[3];
     along(A.data(), B.data(), l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0., foot);
+    if(!near_surface && !(distance(m, foot) > off_axis * reference)) { keep(); continue; }
     if(!inside(m) || depth(m) < ratio * reference || (least >= 0 && distance(m, foot) > 2 * reference) ||
        !sees(A.data(), m) || !sees(m, B.data()) || !(least_depth(A.data(), m, 5, nullptr) > least) ||
        !(least_depth(m, B.data(), 5, nullptr) > least))
