@@ -72,6 +72,14 @@ bool identical(const Mesh& mesh, const Result& a, const Result& b)
 
 Mesh read_cgal_mesh(const std::string& name) { return gcs_test::read_cgal_mesh<Mesh>(name); }
 
+/// The length of the diagonal of `mesh`'s bounding box.
+double bounding_box_diagonal(const Mesh& mesh)
+{
+  const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(mesh);
+  return std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
+                   CGAL::square(box.zmax() - box.zmin()));
+}
+
 // Every guarantee on a closed connected mesh of genus g.
 Result check_closed_shape(const std::string& name, Mesh& mesh, long genus)
 {
@@ -338,14 +346,6 @@ BOOST_AUTO_TEST_CASE(edges_that_leave_the_shape_are_split)
   BOOST_TEST(e.precision >= 0.99);
 }
 
-// The outside of a bend can hold a local maximum of the slicing's
-// distance, kept as an end: its rings are small, so it is long in local
-// radii, but it sticks out of the bend's ball by less than its radius. On
-// loops_1 a leaf at the corner the fronts reach first (node error mean
-// 0.100, p95 0.783), on loops_3 one (max 0.796), on loops_7 two (p95 0.216),
-// on loops_2 remeshed at half its edge length one (p95 0.406), before
-// join_bend_ends() joined such ends to their junction once the nodes were
-// placed (the junction's node, climbed to the bend's medial point, stays).
 // Where the pieces lean less than across a corner, the edge between two of
 // them stays deep but runs beside the axis, off it by a fraction of the
 // radius, and on which side changes with the mesh: the skeletons of the
@@ -359,9 +359,7 @@ BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
   {
     gcs_test::Shape clean = catalogue_shape(name);
     const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
-    const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(clean.mesh);
-    const double diagonal = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                      CGAL::square(box.zmax() - box.zmin()));
+    const double diagonal = bounding_box_diagonal(clean.mesh);
     for(const double factor : {0.5, 2.})
     {
       gcs_test::Shape s = catalogue_shape(name);
@@ -376,6 +374,14 @@ BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
   }
 }
 
+// The outside of a bend can hold a local maximum of the slicing's
+// distance, kept as an end: its rings are small, so it is long in local
+// radii, but it sticks out of the bend's ball by less than its radius. On
+// loops_1 a leaf at the corner the fronts reach first (node error mean
+// 0.100, p95 0.783), on loops_3 one (max 0.796), on loops_7 two (p95 0.216),
+// on loops_2 remeshed at half its edge length one (p95 0.406), before
+// join_bend_ends() joined such ends to their junction once the nodes were
+// placed (the junction's node, climbed to the bend's medial point, stays).
 BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
 {
   for(const char* name : {"loops_1", "loops_3", "loops_7", "loops_2 remeshed"})
@@ -794,9 +800,7 @@ BOOST_AUTO_TEST_CASE(scale_and_rotation_invariance)
       std::size_t same = 0;
       for(Mesh::Vertex_index v : a.vertices()) same += ra.node[v] == rb.node[v];
       BOOST_TEST(same == num_vertices(a));
-      const CGAL::Bbox_3 box = CGAL::Polygon_mesh_processing::bbox(a);
-      const double diag = std::sqrt(CGAL::square(box.xmax() - box.xmin()) + CGAL::square(box.ymax() - box.ymin()) +
-                                    CGAL::square(box.zmax() - box.zmin()));
+      const double diag = bounding_box_diagonal(a);
       double worst = 0;
       if(boost::num_vertices(ra.skeleton) == boost::num_vertices(rb.skeleton))
         for(auto n : CGAL::make_range(vertices(ra.skeleton)))

@@ -73,9 +73,9 @@ namespace internal {
 /// the new edges then stay inside.
 template <class Inside, class Depth, class Closest, class Climb, class Sees, class SeesVertex>
 std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skeleton& r, const Inside& inside,
-                                         const Depth& depth, const Closest& closest, const Climb& climb,
-                                         const Sees& sees, const SeesVertex& sees_vertex, bool parallel,
-                                         double cut = 0.3, double ratio = 0.5, double off_axis = 0.15)
+                                            const Depth& depth, const Closest& closest, const Climb& climb,
+                                            const Sees& sees, const SeesVertex& sees_vertex, bool parallel,
+                                            double cut = 0.3, double ratio = 0.5, double off_axis = 0.15)
 {
   const std::size_t n = g.number_of_vertices();
   auto distance = [](const double* p, const double* q) {
