@@ -335,6 +335,9 @@ public:
     Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
                               [&depth](const double* p, double* q, Index& hint) { depth.closest_point(p, q, hint); },
                               [&depth](const double* a, const double* b) { return depth.crosses_surface(a, b); },
+                              [this, &depth](const double* x, Index v, double x_depth) {
+                                return depth.sees(x, v, surface_.point(v), Interior_depth::clear_radius_at_depth(x_depth));
+                              },
                               [this]() { return slicing_cancelled_.load(); }, settings_.parallel);
     slicing_has_input_topology_ = false;
     for(int attempt = 0; attempt < 6 && !slicing_has_input_topology_; ++attempt)
@@ -386,7 +389,7 @@ public:
     // The visibility tests of the visible mapping: of every node, then
     // again of those just moved inside.
     Node_visibility visibility = node_visibility(surface_, closed_vertex, slicing.xyz, depth, settings_.parallel,
-                                                 slicing.vertex_node);
+                                                 slicing.vertex_node, &slicing);
     std::vector<Index> moved_nodes;
     for(Index a = 0; a < r.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j)

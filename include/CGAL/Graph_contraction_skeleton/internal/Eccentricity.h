@@ -215,8 +215,11 @@ public:
     if(empty()) return 0;
     double p[3];
     closest(x, p, no_index);
-    return 0.999 * std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]));
+    return clear_radius_at_depth(
+      std::sqrt((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2])));
   }
+  /// clear_radius() of a point whose distance to the surface is `depth`.
+  static double clear_radius_at_depth(double depth) { return 0.999 * depth; }
 
   /// First surface point hit by the ray from `p` along `dir`, if any, at a
   /// distance above `min_distance`.

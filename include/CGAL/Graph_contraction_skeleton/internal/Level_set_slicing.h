@@ -93,19 +93,20 @@ namespace internal {
 class Level_set_slicing
 {
 public:
-  /// `inside`, `closest` and `crosses`: the shape, as Shape_probe takes it;
-  /// `cancelled()`, asked between steps: whether to give up (slice() then
-  /// returns an empty skeleton). With `parallel`, the sections of the
-  /// tubes' nodes (Slice_nodes::centre_on_cross_sections()) and the
+  /// `inside`, `closest`, `crosses` and `sees`: the shape, as Shape_probe
+  /// takes it; `cancelled()`, asked between steps: whether to give up
+  /// (slice() then returns an empty skeleton). With `parallel`, the sections
+  /// of the tubes' nodes (Slice_nodes::centre_on_cross_sections()) and the
   /// visibility tests of step 5's last part (split_edges_off_the_medial_axis())
-  /// are measured on several threads, so `crosses` must allow concurrent
-  /// calls; the result is the same either way.
+  /// are measured on several threads, so `crosses` and `sees` must allow
+  /// concurrent calls; the result is the same either way.
   Level_set_slicing(const Surface_graph& g, const Input_topology& topo,
                     const std::function<bool(const double*)>& inside,
                     const std::function<void(const double*, double*, Index&)>& closest,
                     const std::function<bool(const double*, const double*)>& crosses,
+                    const std::function<bool(const double*, Index, double)>& sees,
                     const std::function<bool()>& cancelled = std::function<bool()>(), bool parallel = false)
-    : g_(g), topo_(topo), probe_(inside, closest, crosses), cancelled_(cancelled), parallel_(parallel),
+    : g_(g), topo_(topo), probe_(inside, closest, crosses, sees), cancelled_(cancelled), parallel_(parallel),
       mean_edge_(mean_edge_length(g)), pieces_(g), nodes_(g, pieces_, probe_, mean_edge_, parallel)
   {
     // The distances' edge lengths, once (per neighbour, as g_.neighbours).
@@ -232,7 +233,7 @@ public:
       [this](const double* p, double* q) { probe_.closest(p, q); },
       [this](double* x) { return probe_.climb_to_medial_point(x); },
       [this](const double* a, const double* b) { return probe_.segment_inside(a, b); },
-      [this](const double* x, const double* p) { return probe_.sees_surface_point_from_inside(x, p); }, parallel_);
+      [this](const double* x, double x_depth, Index v) { return probe_.sees_vertex(x, x_depth, v); }, parallel_);
     return out;
   }
 

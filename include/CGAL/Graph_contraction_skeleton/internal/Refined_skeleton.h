@@ -22,6 +22,13 @@ struct Refined_skeleton
   std::vector<std::array<Index, 2> > edges; ///< (a, b) with a < b, sorted, unique
   std::vector<Index> vertex_node;           ///< per surface vertex
 
+  /// Per surface vertex, if not empty: a node (no_index: none) and whether
+  /// the vertex sees it (Interior_depth::sees()), as measured where the node
+  /// is now; the visible mapping takes the answer over for the vertex's
+  /// own node instead of measuring it again.
+  std::vector<Index> sight_node;
+  std::vector<char> sees_sight_node;
+
   std::size_t number_of_nodes() const { return xyz.size() / 3; }
   const double* point(Index a) const { return &xyz[3 * std::size_t(a)]; }
 };

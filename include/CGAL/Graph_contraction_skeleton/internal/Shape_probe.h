@@ -28,11 +28,14 @@ public:
   /// `inside(p)`: whether p is strictly inside the shape; `closest(p, q, h)`:
   /// the surface point q closest to p, searched from triangle h (a nearby
   /// query's, or no_index) and setting h to q's; `crosses(a, b)`: whether
-  /// the segment from a to b meets the surface.
+  /// the segment from a to b meets the surface; `sees(x, v, d)`: whether
+  /// surface vertex v is visible from x, a point inside at depth d (its
+  /// distance to the surface), by Interior_depth::sees().
   Shape_probe(const std::function<bool(const double*)>& inside,
               const std::function<void(const double*, double*, Index&)>& closest,
-              const std::function<bool(const double*, const double*)>& crosses)
-    : inside_(inside), closest_(closest), crosses_(crosses)
+              const std::function<bool(const double*, const double*)>& crosses,
+              const std::function<bool(const double*, Index, double)>& sees)
+    : inside_(inside), closest_(closest), crosses_(crosses), sees_(sees)
   {}
 
   /// Whether p is strictly inside the shape (remembered: Point_memo.h).
@@ -68,16 +71,11 @@ public:
     return inside(a) && inside(b) && !crosses_(a, b);
   }
 
-  /// Whether the surface point `p` is visible from `x`, a point known to be
-  /// inside: the segment from x to a point a millionth of its length short
-  /// of p meets no surface. It asks no memo, so several threads may call it
-  /// at once.
-  bool sees_surface_point_from_inside(const double* x, const double* p) const
-  {
-    double q[3];
-    for(int j = 0; j < 3; ++j) q[j] = p[j] + 1e-6 * (x[j] - p[j]);
-    return !crosses_(x, q);
-  }
+  /// Whether surface vertex `v` is visible from `x`, a point known to be
+  /// inside at depth `x_depth` (depth(x)), by the test of the visible
+  /// mapping (Interior_depth::sees()), so that the mapping can take the
+  /// answer over. It asks no memo, so several threads may call it at once.
+  bool sees_vertex(const double* x, double x_depth, Index v) const { return sees_(x, v, x_depth); }
 
   /// Where tubes meet, the centre of the largest ball inside the shape is
   /// the junction: the climb steps away from the closest surface point, as
@@ -157,6 +155,7 @@ private:
   std::function<bool(const double*)> inside_;
   std::function<void(const double*, double*, Index&)> closest_;
   std::function<bool(const double*, const double*)> crosses_;
+  std::function<bool(const double*, Index, double)> sees_;
   mutable Point_memo<char> inside_memo_;
   mutable Point_memo<double> depth_memo_;
   mutable Point_memo<Climb> climb_memo_;

@@ -58,11 +58,13 @@ namespace internal {
 /// that patch cuts off either cluster (each keeps its largest piece, and
 /// the cut-off parts must be no larger than the patch); the split is not
 /// made if the patch is empty, takes a whole cluster, or if fewer of its
-/// vertices see the new node than saw their own (`sees_vertex(x, p)`:
-/// whether the surface point p is visible from x, a point inside; with
-/// `parallel`, called from several threads at once: on a large mesh a patch
-/// holds hundreds of thousands of vertices, and these tests were most of
-/// the slicing's time). Returns the number of nodes added.
+/// vertices see the new node than saw their own (`sees_vertex(x, d, v)`:
+/// whether surface vertex v is visible from x, a point inside at depth d;
+/// with `parallel`, called from several threads at once: on a large mesh a
+/// patch holds hundreds of thousands of vertices, and these tests were most
+/// of the slicing's time). What they found is kept in r.sight_node and
+/// r.sees_sight_node: the visible mapping, which asks the same of every
+/// vertex's node, need not ask it again. Returns the number of nodes added.
 ///
 /// An edge whose segment leaves the shape between its two inside nodes (the
 /// outer side of a bend, the fork between two fingers) is split the same
@@ -134,11 +136,13 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
   std::vector<std::vector<Index> > cluster(r.number_of_nodes());
   for(Index v = 0; v < n; ++v) cluster[r.vertex_node[v]].push_back(v);
 
+  r.sight_node.assign(n, no_index);
+  r.sees_sight_node.assign(n, 0);
   const std::vector<std::array<Index, 2> > edges = r.edges;
   std::vector<std::array<Index, 2> > kept;
   std::vector<Index> members, old;
   std::vector<std::size_t> patch;  // the new cluster's vertices, as indices in `members`
-  std::vector<char> seen;          // per vertex of `patch`: whether it sees m, minus whether it saw its node
+  std::vector<char> sees_new, sees_old;  // per vertex of `patch`: whether it sees m, its old node
   std::size_t added = 0;
   for(const auto& e : edges)
   {
@@ -230,14 +234,24 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
     patch.clear();
     for(std::size_t i = 0; i < members.size(); ++i)
       if(label[members[i]] == c) patch.push_back(i);
-    seen.assign(patch.size(), 0);
+    sees_new.assign(patch.size(), 0);
+    sees_old.assign(patch.size(), 0);
+    const double depth_m = depth(m), depth_a = depth(A.data()), depth_b = depth(B.data());
     parallel_for(patch.size(), parallel, 256, [&](std::size_t k) {
       const std::size_t i = patch[k];
-      seen[k] = char(int(sees_vertex(m, g.point(members[i]))) - int(sees_vertex(r.point(old[i]), g.point(members[i]))));
+      sees_new[k] = sees_vertex(m, depth_m, members[i]);
+      sees_old[k] = sees_vertex(r.point(old[i]), old[i] == a ? depth_a : depth_b, members[i]);
     });
     long gained = 0;
-    for(char s : seen) gained += s;
-    if(gained < 0) { undo(); keep(); continue; }
+    for(std::size_t k = 0; k < patch.size(); ++k) gained += long(sees_new[k]) - long(sees_old[k]);
+    const bool split = gained >= 0;
+    for(std::size_t k = 0; k < patch.size(); ++k)
+    {
+      const Index v = members[patch[k]];
+      r.sight_node[v] = split ? c : old[patch[k]];
+      r.sees_sight_node[v] = split ? sees_new[k] : sees_old[k];
+    }
+    if(!split) { undo(); keep(); continue; }
     r.xyz.insert(r.xyz.end(), m, m + 3);
     cluster[a].clear();
     cluster[b].clear();

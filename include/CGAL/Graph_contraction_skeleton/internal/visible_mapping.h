@@ -14,6 +14,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_VISIBLE_MAPPING_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 
@@ -135,15 +136,25 @@ inline Node_visibility tested_nodes(std::size_t number_of_vertices, const std::v
   return out;
 }
 
+/// Insideness of every node, blindness of every vertex, and what the blind
+/// ones see of their neighbouring nodes. With `measured` (a skeleton of
+/// these points and labels), a vertex whose own node is its
+/// `measured->sight_node` takes its sight from there.
 inline Node_visibility node_visibility(const Surface_graph& g, const std::vector<char>& closed_vertex,
                                        const std::vector<double>& points, const Interior_depth& depth,
-                                       bool parallel, const std::vector<Index>& label)
+                                       bool parallel, const std::vector<Index>& label,
+                                       const Refined_skeleton* measured = nullptr)
 {
   const std::size_t n = g.number_of_vertices();
   Node_visibility out = tested_nodes(n, points, depth, parallel);
   if(points.empty() || depth.empty()) return out;
+  const bool has_sight = measured != nullptr && measured->sight_node.size() == n;
   parallel_for(n, parallel, 256, [&](std::size_t v) {
-    out.blind[v] = is_blind(g, closed_vertex, points, depth, out, label, Index(v));
+    const Index a = label[v];
+    if(has_sight && measured->sight_node[v] == a && a < out.inside.size() && out.inside[a])
+      out.blind[v] = closed_vertex[v] && !measured->sees_sight_node[v];
+    else
+      out.blind[v] = is_blind(g, closed_vertex, points, depth, out, label, Index(v));
   });
   record_neighbouring_nodes(g, points, depth, parallel, label, out);
   return out;
