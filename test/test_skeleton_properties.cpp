@@ -374,6 +374,25 @@ BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
   }
 }
 
+// Where a thin tube enters a thick body that has no other arm, the band
+// round the tube's base is a piece of degree 2 whose level curves' centroid
+// lies off both axes: on thin_tube_on_body remeshed at twice its edge length
+// it was 0.66 body radii above the body's axis (node error p95 1.006, recall
+// 0.864, precision 0.812) before place_tube_bases_on_bodies() moved it to
+// where the tube's axis meets the body's.
+BOOST_AUTO_TEST_CASE(a_thin_tube_meets_the_axis_of_a_thick_body)
+{
+  gcs_test::Shape s = catalogue_shape("thin_tube_on_body");
+  remesh(s, 2.);
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+  BOOST_TEST_MESSAGE("thin_tube_on_body remeshed at 2x: node error mean " << e.node_error_mean << ", p95 "
+                     << e.node_error_p95 << ", recall " << e.recall << ", precision " << e.precision);
+  // Its body, 1.2 radii long between its caps' centres, is one end: the
+  // truth's third leaf is not there (as on the clean mesh).
+  check_truth_targets(e, false);
+}
+
 // The outside of a bend can hold a local maximum of the slicing's
 // distance, kept as an end: its rings are small, so it is long in local
 // radii, but it sticks out of the bend's ball by less than its radius. On

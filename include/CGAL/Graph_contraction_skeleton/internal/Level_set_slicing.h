@@ -46,7 +46,9 @@
 //     sticks out of it by less than its radius (the outside of a bend) then
 //     joins the junction; a junction whose node stopped on one arm's axis
 //     moves to where its arms' axes meet, and the rings within its ball onto
-//     the segments from there along the arms; last, an edge that passes
+//     the segments from there along the arms; the band round a thin tube's
+//     base on a thick body moves to where the tube's axis meets the body's;
+//     last, an edge that passes
 //     close to the surface (it cuts the inside of a corner) gets a node
 //     where the climb from its shallowest point ends, with a cluster of its
 //     own, and so does an edge beside the axis, where that climb ends away
@@ -227,6 +229,7 @@ public:
     nodes_.centre_on_cross_sections(out, mean_radius(), 1, true);
     for(int round = 0; round < 4 && join_bend_ends(out); ++round) {}
     nodes_.place_junctions_where_arms_meet(out);
+    nodes_.place_tube_bases_on_bodies(out, mean_radius());
     split_edges_off_the_medial_axis(
       g_, out, [this](const double* p) { return probe_.inside(p); },
       [this](const double* p) { return probe_.depth(p); },

@@ -5,7 +5,9 @@
 // every piece goes. First the centroid of the piece's level curve; then a
 // tube's node moves to the centroid of its cross-section, and a junction's
 // node, after its climb to the medial axis, to where it sees all its
-// neighbours, or to where its arms' axes meet. (The ends' nodes, which need
+// neighbours, or to where its arms' axes meet; the band round a thin tube's
+// base on a thick body, to where the tube's axis meets the body's. (The
+// ends' nodes, which need
 // the measures of End_protrusion.h, are placed by the slicing itself.)
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SLICE_NODES_H
@@ -412,6 +414,48 @@ public:
       moved.push_back(c);
     }
     for(Index c : moved) straighten_rings_beside(c, placed);
+    out.xyz.swap(placed);
+  }
+
+  /// A thin tube that enters a thick body with no other arm (a tail on a
+  /// blob): the piece between them, a band round the tube's base on the
+  /// body's surface, has the tube on one side and the rest of the body on
+  /// the other, and its level curves' centroid lies off both axes (on
+  /// thin_tube_on_body remeshed at twice its edge length, 0.66 body radii
+  /// above the body's axis and 0.38 to the side of the tube's). Its node
+  /// goes where the tube's axis, carried on into the body, reaches the
+  /// body's medial axis: the climb (Shape_probe::climb_to_medial_point())
+  /// from the node's projection on the tube's axis line (fit_arm_axis()).
+  /// A piece of degree 2 is such a band when one neighbour's mean local
+  /// radius (`radius`, per piece) is over `step` times the other's, and its
+  /// own over twice the thinner one's (not the tube's last ring). The node
+  /// stays where it is if the point reached is outside, shallower than the
+  /// node, more than a quarter of its depth off the line, or out of sight of
+  /// a neighbour's node.
+  void place_tube_bases_on_bodies(Refined_skeleton& out, const std::vector<double>& radius, double step = 3) const
+  {
+    std::vector<double> placed(out.xyz);
+    for(Index c = 0; c < p_.size(); ++c)
+    {
+      if(p_.degree(c) != 2) continue;
+      Index thin = p_.adj_begin(c)[0], thick = p_.adj_begin(c)[1];
+      if(radius[thin] > radius[thick]) std::swap(thin, thick);
+      if(!(radius[thick] > step * radius[thin] && radius[c] > 2 * radius[thin])) continue;
+      const double* x0 = out.point(c);
+      if(!probe_.inside(x0)) continue;
+      const double d0 = probe_.depth(x0);
+      Axis_line l;
+      if(!fit_arm_axis(out, c, thin, x0, d0, l)) continue;
+      double y[3], t = 0;
+      for(int j = 0; j < 3; ++j) t += (x0[j] - l.m[j]) * l.u[j];
+      for(int j = 0; j < 3; ++j) y[j] = l.m[j] + t * l.u[j];
+      if(!probe_.climb_to_medial_point(y)) continue;
+      const double dy = probe_.depth(y);
+      if(!(dy >= d0) || !(distance_to_line(y, l.m, l.u) <= 0.25 * dy) ||
+         !probe_.segment_inside(y, out.point(thin)) || !probe_.segment_inside(y, out.point(thick)))
+        continue;
+      for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = y[j];
+    }
     out.xyz.swap(placed);
   }
 
