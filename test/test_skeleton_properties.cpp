@@ -473,9 +473,13 @@ BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
 // the two skeletons 3.3% of the diagonal); the tapered tube's thin end fell
 // 0.77 of its radius short, and 1.33 on the coarse copy (recall 0.986).
 // Now: within 0.06 radii on the capsule, 0.03 and 0.14 on the thin end.
+// The thin end of tapered_curved_tube's coarse copy stayed 1.35 radii short
+// while the cap's centre had to lie within one depth of the end's node (it
+// lay 1.05 away; 0.98 on the clean mesh); within 1.25 depths, it is 0.07
+// radii from the truth's end.
 BOOST_AUTO_TEST_CASE(tube_ends_at_their_caps_centres)
 {
-  for(const char* name : {"capsule", "tapered_tube"})
+  for(const char* name : {"capsule", "tapered_tube", "tapered_curved_tube"})
     for(const bool coarse : {false, true})
     {
       gcs_test::Shape s = catalogue_shape(name);

@@ -939,7 +939,12 @@ private:
   /// The centre of end `c`'s cap, into `y`, if the end is a tube's: seen
   /// from `axis`, a point inside on the tube's axis (a ring's node, or the
   /// end's own), the centre is about as deep (half to one and a half
-  /// times), within that depth of the end's node `node`, and in sight.
+  /// times), within 1.25 times that depth of the end's node `node`, and in
+  /// sight. (Within one depth, the thin end of tapered_curved_tube remeshed
+  /// at twice its edge length, its centre 1.05 depths from the node, stayed
+  /// 1.3 of its radii short of it: 3.5% of the diagonal from the clean
+  /// skeleton, whose centre was 0.98 depths away. Within 1.5 depths, ends
+  /// of CGAL's armadillo moved too: its centredness mean 0.257 -> 0.281.)
   bool tube_end_cap_centre(Index c, const double* axis, const double* node, const End_protrusion& protruding,
                            double y[3]) const
   {
@@ -947,7 +952,7 @@ private:
     const double d = probe_.depth(axis);
     if(!protruding.cap_centre(c, g_.point(protruding.tip(c)), axis, d, y) || !probe_.inside(y)) return false;
     const double dy = probe_.depth(y);
-    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(node, y) <= d && probe_.segment_inside(y, axis);
+    return dy >= 0.5 * d && dy <= 1.5 * d && length_between(node, y) <= 1.25 * d && probe_.segment_inside(y, axis);
   }
 
   /// Where a thin arm leaves a thick junction, the bands that cross the
