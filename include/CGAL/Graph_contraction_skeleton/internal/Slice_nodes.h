@@ -7,8 +7,8 @@
 // node, after its climb to the medial axis, to where it sees all its
 // neighbours, or to where its arms' axes meet; the band round a thin tube's
 // base on a thick body, to where the tube's axis meets the body's. (The
-// ends' nodes, which need
-// the measures of End_protrusion.h, are placed by the slicing itself.)
+// ends' nodes, which need the measures of End_protrusion.h, are placed by
+// the slicing itself.)
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SLICE_NODES_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SLICE_NODES_H
