@@ -1249,4 +1249,53 @@ BOOST_AUTO_TEST_CASE(a_piece_keeps_its_identity_exactly_while_its_vertices_stay)
   BOOST_TEST(new_identities() == pieces.size());
 }
 
+// The split onto the medial axis records, per vertex of the patches it
+// tests, whether the vertex sees the node it ends with (Refined_skeleton::
+// sight_node), and the visible mapping takes those answers instead of
+// measuring again: each must be what the mapping's own test,
+// Interior_depth::sees() from the node with its clear_radius(), gives.
+BOOST_AUTO_TEST_CASE(the_split_records_what_the_visible_mapping_would_measure)
+{
+  using gcs::internal::Index;
+  std::size_t recorded = 0, seeing = 0;
+  for(const std::string name : {"loops_7", "elephant.off"})
+  {
+    gcs::internal::Surface_graph g;
+    gcs::internal::Input_topology topo;
+    surface_graph_of(name == "loops_7" ? gcs_test::loops(7).mesh : read_cgal_mesh<Mesh>(name), g, topo);
+    g.index_edges();
+    const gcs::internal::Interior_depth depth(g, topo.triangle_flipped);
+    gcs::internal::Level_set_slicing slicing(
+      g, topo, [&depth](const double* p) { return depth.is_strictly_inside(p); },
+      [&depth](const double* p, double* q, Index& hint) { depth.closest_point(p, q, hint); },
+      [&depth](const double* a, const double* b) { return depth.crosses_surface(a, b); },
+      [&](const double* x, Index v, double x_depth) {
+        return depth.sees(x, v, g.point(v), gcs::internal::Interior_depth::clear_radius_at_depth(x_depth));
+      });
+    const gcs::internal::Refined_skeleton r = slicing.slice(1., 1.5);
+    BOOST_TEST_CONTEXT(name)
+    {
+      BOOST_TEST_REQUIRE(r.sight_node.size() == g.number_of_vertices());
+      BOOST_TEST_REQUIRE(r.sees_sight_node.size() == g.number_of_vertices());
+      std::size_t here = 0, seen_here = 0;
+      for(Index v = 0; v < g.number_of_vertices(); ++v)
+      {
+        const Index a = r.sight_node[v];
+        if(a == gcs::internal::no_index) continue;
+        ++here;
+        BOOST_TEST_REQUIRE(a < r.number_of_nodes());
+        BOOST_TEST(a == r.vertex_node[v]);  // the last test of a vertex is of the node it keeps
+        const bool sees = depth.sees(r.point(a), v, g.point(v), depth.clear_radius(r.point(a)));
+        seen_here += sees;
+        BOOST_TEST(bool(r.sees_sight_node[v]) == sees, "vertex " << v << ", node " << a);
+      }
+      BOOST_TEST_MESSAGE(name << ": " << here << " sights recorded, " << seen_here << " seeing");
+      BOOST_TEST(here > 0u);
+      recorded += here;
+      seeing += seen_here;
+    }
+  }
+  BOOST_TEST(seeing < recorded);  // blind vertices too: both answers are checked
+}
+
 BOOST_AUTO_TEST_SUITE_END()
