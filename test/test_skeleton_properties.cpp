@@ -423,12 +423,18 @@ BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
 // p95 0.292), before place_junctions_where_arms_meet() moved such a node to
 // where its arms' axes meet. Every true junction (a point where three or
 // more polylines end) has a node of degree 3 or more within half its radius,
-// and every such node has a true junction within half a radius.
+// and every such node has a true junction within half a radius. On genus5
+// remeshed at twice its edge length, a rim junction's node lay 3.6 of its
+// depths up a spoke, and the side reached it by a chord across a face's
+// hole (recall 0.988, precision 0.988), while the move was limited to 3
+// depths; it is 4.
 BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
 {
-  for(const char* name : {"genus2", "genus5"})
+  for(const std::string name : {"genus2", "genus5", "genus5 remeshed"})
   {
-    gcs_test::Shape s = catalogue_shape(name);
+    const bool remeshed = name == "genus5 remeshed";
+    gcs_test::Shape s = catalogue_shape(remeshed ? "genus5" : name);
+    if(remeshed) remesh(s, 2.);
     const Result r = check_closed_shape(s.name, s.mesh, s.genus);
     BOOST_TEST_CONTEXT(name)
     {
@@ -444,7 +450,7 @@ BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
         if(std::count_if(ends.begin(), ends.end(), [&](const auto& f) { return f.first == e.first; }) >= 3 &&
            std::none_of(junctions.begin(), junctions.end(), [&](const auto& j) { return j.first == e.first; }))
           junctions.push_back(e);
-      BOOST_TEST(junctions.size() == (std::string(name) == "genus2" ? 2u : 6u));
+      BOOST_TEST(junctions.size() == (name == "genus2" ? 2u : 6u));
       std::vector<gcs_test::K::Point_3> nodes;
       for(auto v : CGAL::make_range(vertices(r.skeleton)))
         if(degree(v, r.skeleton) >= 3) nodes.push_back(r.skeleton[v].point);

@@ -357,7 +357,9 @@ public:
   /// to the point nearest to them in least squares (weighted by points - 1),
   /// with a weak pull to the node that makes it the node's projection where
   /// the lines are parallel (a straight bar), if that point is between 0.1
-  /// and 3 depths away, inside, at least 0.95 times as deep as the node,
+  /// and 4 depths away (within 3, genus5 remeshed at twice its edge length
+  /// kept a junction 3.6 depths up a spoke, with a chord across a face's
+  /// hole), inside, at least 0.95 times as deep as the node,
   /// within a quarter of its depth of every line and in sight of every
   /// neighbour's node. (Not shallower at all, as first written, kept
   /// uneven_junction_3 remeshed at twice its edge length with its junction
@@ -401,7 +403,7 @@ public:
       double y[3];
       if(!nearest_point_to_lines(lines, x0, y)) continue;
       const double shift = length_between(y, x0);
-      if(!(shift > 0.1 * d0 && shift <= 3 * d0) || !probe_.inside(y)) continue;
+      if(!(shift > 0.1 * d0 && shift <= 4 * d0) || !probe_.inside(y)) continue;
       const double dy = probe_.depth(y);
       if(!(dy >= (was_inside ? 0.95 : 0.5) * d0)) continue;
       bool meet = true;
