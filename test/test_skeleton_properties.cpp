@@ -393,6 +393,27 @@ BOOST_AUTO_TEST_CASE(a_thin_tube_meets_the_axis_of_a_thick_body)
   check_truth_targets(e, false);
 }
 
+// A ring's node takes the deepest point of its cross-section near the
+// section's centroid: beside a junction the section also cuts the arm that
+// joins there, and round a bend the centroid slides off the axis. While it
+// did so only where the centroid was under four fifths as deep, nodes stayed
+// up to 0.088 local radii off the true curve (node error max: tube_junction_3
+// 0.074, tube_junction_4 0.088, trefoil_knot 0.075); now at most 0.005.
+BOOST_AUTO_TEST_CASE(ring_nodes_on_the_axis)
+{
+  for(const char* name : {"tube_junction_3", "tube_junction_4", "trefoil_knot"})
+  {
+    gcs_test::Shape s = catalogue_shape(name);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    const gcs::Ground_truth_evaluation e = against_truth(s, r.skeleton);
+    BOOST_TEST_CONTEXT(name)
+    {
+      check_truth_targets(e);
+      BOOST_TEST(e.node_error_max <= 0.03);
+    }
+  }
+}
+
 // The outside of a bend can hold a local maximum of the slicing's
 // distance, kept as an end: its rings are small, so it is long in local
 // radii, but it sticks out of the bend's ball by less than its radius. On

@@ -138,9 +138,13 @@ public:
   /// mean local radius; sections farther than three of them from the node
   /// are left out). A move that would leave the shape is not made.
   /// With `deepest` (the last centring, once the pieces are final: node
-  /// positions steer the joins before it), a node whose centroid is less
-  /// than four fifths as deep as the deepest point of the section climbed to
-  /// from it (Shape_probe::climb_in_plane()) takes that point instead.
+  /// positions steer the joins before it), a node takes the deepest point
+  /// of the section climbed to from its centroid
+  /// (Shape_probe::climb_in_plane()) where that is deeper than the centroid.
+  /// (Requiring 1.25 times the depth, as it did before, left the nodes
+  /// round a ladder's corners up to a sixth of a radius off the axis, on a
+  /// side that changed from one copy of the mesh to the next: loops_1's
+  /// copies were 2-5% of the diagonal from it.)
   void centre_on_cross_sections(Refined_skeleton& out, const std::vector<double>& piece_radius, int rounds,
                                 bool deepest = false) const
   {
@@ -276,7 +280,7 @@ public:
         // axis. On a round section the centroid is that point already.
         double z[3] = {y[0], y[1], y[2]};
         const double* best = y;
-        if(deepest && probe_.climb_in_plane(z, &axis[3 * std::size_t(c)]) && probe_.depth(z) > 1.25 * probe_.depth(y))
+        if(deepest && probe_.climb_in_plane(z, &axis[3 * std::size_t(c)]) && probe_.depth(z) > probe_.depth(y))
           best = z;
         for(int d = 0; d < 3; ++d) moved[3 * std::size_t(c) + d] = best[d];
       }
