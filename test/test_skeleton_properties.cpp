@@ -448,10 +448,14 @@ BOOST_AUTO_TEST_CASE(the_outside_of_a_bend_is_no_end)
 // remeshed at twice its edge length, a rim junction's node lay 3.6 of its
 // depths up a spoke, and the side reached it by a chord across a face's
 // hole (recall 0.988, precision 0.988), while the move was limited to 3
-// depths; it is 4.
+// depths; it is 4. On tube_junction_3 only the long arm has the nodes to
+// fit a line (the thick and the short arm are an end each): its junction
+// stayed 0.8 of its radius down the thick arm (the Hausdorff distance to
+// its copy remeshed at twice its edge length, whose junction was in place,
+// 4.1% of the diagonal) before deepest_point_on_line().
 BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
 {
-  for(const std::string name : {"genus2", "genus5", "genus5 remeshed"})
+  for(const std::string name : {"genus2", "genus5", "genus5 remeshed", "tube_junction_3"})
   {
     const bool remeshed = name == "genus5 remeshed";
     gcs_test::Shape s = catalogue_shape(remeshed ? "genus5" : name);
@@ -471,7 +475,7 @@ BOOST_AUTO_TEST_CASE(junction_nodes_where_the_arms_meet)
         if(std::count_if(ends.begin(), ends.end(), [&](const auto& f) { return f.first == e.first; }) >= 3 &&
            std::none_of(junctions.begin(), junctions.end(), [&](const auto& j) { return j.first == e.first; }))
           junctions.push_back(e);
-      BOOST_TEST(junctions.size() == (name == "genus2" ? 2u : 6u));
+      BOOST_TEST(junctions.size() == (name == "genus2" ? 2u : name == "tube_junction_3" ? 1u : 6u));
       std::vector<gcs_test::K::Point_3> nodes;
       for(auto v : CGAL::make_range(vertices(r.skeleton)))
         if(degree(v, r.skeleton) >= 3) nodes.push_back(r.skeleton[v].point);

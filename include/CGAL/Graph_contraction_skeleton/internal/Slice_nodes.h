@@ -359,6 +359,8 @@ public:
   /// stem between genus2's T's, with 2% noise, tilts by 8 degrees); with two
   /// arms' lines or more, the node moves
   /// to the point nearest to them in least squares (weighted by points - 1),
+  /// with one line of three points or more and none else, to the deepest
+  /// point of that line near the node (deepest_point_on_line()),
   /// with a weak pull to the node that makes it the node's projection where
   /// the lines are parallel (a straight bar), if that point is between 0.1
   /// and 4 depths away (within 3, genus5 remeshed at twice its edge length
@@ -403,9 +405,13 @@ public:
       if(std::count_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight >= 2; }) >= 2)
         lines.erase(std::remove_if(lines.begin(), lines.end(), [](const Axis_line& l) { return l.weight < 2; }),
                     lines.end());
-      if(lines.size() < 2) continue;
       double y[3];
-      if(!nearest_point_to_lines(lines, x0, y)) continue;
+      if(lines.size() == 1 && lines[0].weight >= 2)
+      {
+        if(!deepest_point_on_line(lines[0], x0, d0, y)) continue;
+      }
+      else if(lines.size() < 2 || !nearest_point_to_lines(lines, x0, y))
+        continue;
       const double shift = length_between(y, x0);
       if(!(shift > 0.1 * d0 && shift <= 4 * d0) || !probe_.inside(y)) continue;
       const double dy = probe_.depth(y);
@@ -598,6 +604,33 @@ private:
     for(const double* p : pts)
       if(!(distance_to_line(p, l.m, l.u) <= 0.15 * d0)) return false;
     return true;
+  }
+
+  /// Where only one arm of a junction gives a line (the others are short,
+  /// a single node each: tube_junction_3's thick and short arms), the
+  /// junction lies where that line, carried on into the junction, is
+  /// deepest: `y`, the deepest inside of the points 0.05 `d0` apart within
+  /// 4 `d0` of x0's projection on `l`. False unless it is deeper than that
+  /// projection by 2% (on the arm's own axis the depth is flat).
+  bool deepest_point_on_line(const Axis_line& l, const double* x0, double d0, double y[3]) const
+  {
+    double t0 = 0;
+    for(int j = 0; j < 3; ++j) t0 += (x0[j] - l.m[j]) * l.u[j];
+    double p[3], start = -1, best = -1;
+    for(int i = -80; i <= 80; ++i)
+    {
+      const double t = t0 + 0.05 * d0 * double(i);
+      for(int j = 0; j < 3; ++j) p[j] = l.m[j] + t * l.u[j];
+      if(!probe_.inside(p)) continue;
+      const double d = probe_.depth(p);
+      if(i == 0) start = d;
+      if(d > best)
+      {
+        best = d;
+        for(int j = 0; j < 3; ++j) y[j] = p[j];
+      }
+    }
+    return start >= 0 && best > 1.02 * start;
   }
 
   /// The point `y` nearest to `lines` in weighted least squares, with a
