@@ -359,10 +359,10 @@ public:
   /// stem between genus2's T's, with 2% noise, tilts by 8 degrees); with two
   /// arms' lines or more, the node moves
   /// to the point nearest to them in least squares (weighted by points - 1),
-  /// with one line of three points or more and none else, to the deepest
-  /// point of that line near the node (deepest_point_on_line()),
   /// with a weak pull to the node that makes it the node's projection where
-  /// the lines are parallel (a straight bar), if that point is between 0.1
+  /// the lines are parallel (a straight bar); with one line of three points
+  /// or more and no other, to the deepest point of that line near the node
+  /// (deepest_point_on_line()); if that point is between 0.1
   /// and 4 depths away (within 3, genus5 remeshed at twice its edge length
   /// kept a junction 3.6 depths up a spoke, with a chord across a face's
   /// hole), inside, at least 0.95 times as deep as the node,
