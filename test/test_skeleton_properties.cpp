@@ -374,6 +374,35 @@ BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
   }
 }
 
+// Round a square loop's corners the nodes on either side lie on the arms'
+// axes, and the edge between them cuts the corner by an amount that changes
+// from copy to copy: loops_1's copies with 1% noise and remeshed at twice
+// its edge length lay 6.8% and 6.1% of the diagonal from the clean
+// skeleton, before place_corners_where_arms_meet() moved a node of each bend
+// to where the arms' lines cross.
+BOOST_AUTO_TEST_CASE(a_loops_corners_stay_under_noise_and_remeshing)
+{
+  gcs_test::Shape clean = catalogue_shape("loops_1");
+  const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
+  const double diagonal = bounding_box_diagonal(clean.mesh);
+  for(const bool noisy : {true, false})
+  {
+    gcs_test::Shape s = catalogue_shape("loops_1");
+    if(noisy)
+      CGAL::Polygon_mesh_processing::random_perturbation(s.mesh, 0.01 * gcs_test::mesh_topology(s.mesh).mean_edge,
+                                                          CGAL::parameters::random_seed(1).do_project(false));
+    else
+      remesh(s, 2.);
+    const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+    BOOST_TEST_CONTEXT("loops_1 " << (noisy ? "with 1% noise" : "remeshed at 2x"))
+    {
+      check_truth_targets(against_truth(s, r.skeleton));
+      const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
+      BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+    }
+  }
+}
+
 // Where a thin tube enters a thick body that has no other arm, the band
 // round the tube's base is a piece of degree 2 whose level curves' centroid
 // lies off both axes: on thin_tube_on_body remeshed at twice its edge length

@@ -75,6 +75,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Shape_probe.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Slice_nodes.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/corner_nodes.h>
 #include <CGAL/Graph_contraction_skeleton/internal/medial_edge_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
@@ -237,6 +238,9 @@ public:
       [this](double* x) { return probe_.climb_to_medial_point(x); },
       [this](const double* a, const double* b) { return probe_.segment_inside(a, b); },
       [this](const double* x, double x_depth, Index v) { return probe_.sees_vertex(x, x_depth, v); }, parallel_);
+    place_corners_where_arms_meet(
+      out, [this](const double* p) { return probe_.inside(p); }, [this](const double* p) { return probe_.depth(p); },
+      [this](const double* a, const double* b) { return probe_.segment_inside(a, b); });
     return out;
   }
 

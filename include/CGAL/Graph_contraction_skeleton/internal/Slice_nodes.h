@@ -14,6 +14,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_SLICE_NODES_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Band_pieces.h>
+#include <CGAL/Graph_contraction_skeleton/internal/axis_lines.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Shape_probe.h>
@@ -553,12 +554,6 @@ private:
     return nullptr;
   }
 
-  /// A line through point `m` along the unit `u`, of weight `weight`.
-  struct Axis_line
-  {
-    double m[3], u[3], weight;
-  };
-
   /// The axis of the arm that leaves junction `c` through its neighbour
   /// `first`: the line fitted (principal direction) to the arm's first four
   /// ring nodes between 1.2 and 6 times `d0` from `x0`, before the next
@@ -579,31 +574,7 @@ private:
       prev = cur;
       cur = next;
     }
-    if(pts.size() < 2) return false;
-    l = {{0, 0, 0}, {0, 0, 0}, double(pts.size() - 1)};
-    for(const double* p : pts)
-      for(int j = 0; j < 3; ++j) l.m[j] += p[j] / double(pts.size());
-    double cov[3][3] = {{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
-    for(const double* p : pts)
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) cov[i][j] += (p[i] - l.m[i]) * (p[j] - l.m[j]);
-    for(int j = 0; j < 3; ++j) l.u[j] = pts.back()[j] - pts.front()[j];
-    for(int it = 0; it < 32; ++it)  // power iteration from the chord
-    {
-      double w[3] = {0, 0, 0}, len = 0;
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) w[i] += cov[i][j] * l.u[j];
-      for(double y : w) len += y * y;
-      len = std::sqrt(len);
-      if(!(len > 0)) break;
-      for(int j = 0; j < 3; ++j) l.u[j] = w[j] / len;
-    }
-    const double len = std::sqrt(l.u[0] * l.u[0] + l.u[1] * l.u[1] + l.u[2] * l.u[2]);
-    if(!(len > 0)) return false;
-    for(double& y : l.u) y /= len;
-    for(const double* p : pts)
-      if(!(distance_to_line(p, l.m, l.u) <= 0.15 * d0)) return false;
-    return true;
+    return fit_axis_line(pts, 0.15 * d0, l);
   }
 
   /// Where only one arm of a junction gives a line (the others are short,
@@ -631,37 +602,6 @@ private:
       }
     }
     return start >= 0 && best > 1.02 * start;
-  }
-
-  /// The point `y` nearest to `lines` in weighted least squares, with a
-  /// weak pull to `x0` (which makes it x0's projection on parallel lines).
-  /// False if the system is not definite (not finite input).
-  static bool nearest_point_to_lines(const std::vector<Axis_line>& lines, const double* x0, double y[3])
-  {
-    const double pull = 0.01;
-    double A[3][3] = {{pull, 0, 0}, {0, pull, 0}, {0, 0, pull}}, b[3] = {pull * x0[0], pull * x0[1], pull * x0[2]};
-    for(const Axis_line& l : lines)
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j)
-        {
-          const double P = l.weight * ((i == j ? 1. : 0.) - l.u[i] * l.u[j]);
-          A[i][j] += P;
-          b[i] += P * l.m[j];
-        }
-    const auto det3 = [](const double M[3][3]) {
-      return M[0][0] * (M[1][1] * M[2][2] - M[1][2] * M[2][1]) - M[0][1] * (M[1][0] * M[2][2] - M[1][2] * M[2][0]) +
-             M[0][2] * (M[1][0] * M[2][1] - M[1][1] * M[2][0]);
-    };
-    const double det = det3(A);
-    if(!(det > 0)) return false;
-    for(int k = 0; k < 3; ++k)  // Cramer's rule
-    {
-      double M[3][3];
-      for(int i = 0; i < 3; ++i)
-        for(int j = 0; j < 3; ++j) M[i][j] = j == k ? b[i] : A[i][j];
-      y[k] = det3(M) / det;
-    }
-    return true;
   }
 
   /// The ring nodes within two depths of junction `c`, just moved to

@@ -1,0 +1,182 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// Algorithm 1, line 7 (refinement), after the medial edge subdivision: the
+// node at a tube's bend moves to the corner, where the axes of the straight
+// stretches on either side meet.
+//
+// Where a tube turns a corner (a rectangular loop, a ladder's rail, an elbow)
+// the depth has a ridge along each stretch's axis, and nothing marks the
+// corner on it: the bend's node sits wherever its piece's cross-section and
+// the edge subdivision's climb left it, up to a radius from the corner, and
+// its edges cut the corner by a different amount on every copy of the mesh.
+// The lines fitted to the nodes of the two stretches cross at the corner.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_CORNER_NODES_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_CORNER_NODES_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/axis_lines.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+/// Moves nodes of two edges in `r` whose arms turn by more than `min_turn`
+/// radians to where the arms' axis lines meet. An arm's line is fitted
+/// (fit_axis_line(), within 0.15 of the node's depth `d0`) to the arm's
+/// nodes between `near` and `far` times `d0` from the node, at most four,
+/// walking on through a junction to its neighbour straightest ahead (a
+/// ladder's rail goes on past a rung) and stopping after a node where the
+/// arm turns by more than `min_turn` (steps shorter than `near` times `d0`
+/// are not measured: two nodes side by side); where the points leave the
+/// line, the nearest of them that still make one (at least two). The point
+/// is nearest_point_to_lines(); it is a candidate if it is farther than 0.1
+/// `d0` and at most `reach` times `d0` away, inside (`inside(p)`), at least
+/// 0.95 times as deep (`depth(p)`), within a quarter of its depth of both
+/// lines and in sight of both neighbours (`sees(p, q)`: the segment stays
+/// inside). One node per corner moves: the candidates whose lines hold the
+/// most nodes first, then the nearest to their point; a node next to one
+/// that moved stays. A moved node's vertices lose what r.sight_node recorded
+/// of their sight of it. Returns the number moved.
+template <class Inside, class Depth, class Sees>
+std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& inside, const Depth& depth,
+                                          const Sees& sees, double min_turn = 0.35, double reach = 2,
+                                          double near = 0.5, double far = 6)
+{
+  const std::size_t nodes = r.number_of_nodes();
+  // Adjacency, compressed.
+  std::vector<Index> begin(nodes + 1, 0), adjacent(2 * r.edges.size());
+  for(const auto& e : r.edges) { ++begin[e[0] + 1]; ++begin[e[1] + 1]; }
+  for(std::size_t c = 0; c < nodes; ++c) begin[c + 1] += begin[c];
+  {
+    std::vector<Index> fill(begin.begin(), begin.end() - 1);
+    for(const auto& e : r.edges) { adjacent[fill[e[0]]++] = e[1]; adjacent[fill[e[1]]++] = e[0]; }
+  }
+  auto degree = [&](Index c) { return begin[c + 1] - begin[c]; };
+  const double parallel = std::cos(min_turn);
+  // The neighbour of `cur` (not `prev`) straightest on from the direction
+  // `from` -> cur.
+  auto straightest = [&](Index cur, Index prev, const double* from) {
+    Index best = no_index;
+    double best_cos = -2;
+    const double* p1 = r.point(cur);
+    for(Index i = begin[cur]; i < begin[cur + 1]; ++i)
+    {
+      const Index q = adjacent[i];
+      if(q == prev) continue;
+      const double* p2 = r.point(q);
+      double in = 0, out = 0, dot = 0;
+      for(int j = 0; j < 3; ++j)
+      {
+        in += (p1[j] - from[j]) * (p1[j] - from[j]);
+        out += (p2[j] - p1[j]) * (p2[j] - p1[j]);
+        dot += (p1[j] - from[j]) * (p2[j] - p1[j]);
+      }
+      const double cosine = in > 0 && out > 0 ? dot / std::sqrt(in * out) : -1;
+      if(cosine > best_cos) { best_cos = cosine; best = q; }
+    }
+    return best;
+  };
+  // The line of the arm from c through its neighbour `first`.
+  auto arm_line = [&](Index c, Index first, const double* x0, double d0, Axis_line& l) {
+    std::vector<const double*> pts;
+    Index prev = c, cur = first;
+    const double* back = nullptr;  // the last node walked at least near * d0 before cur
+    for(int steps = 0; steps < 64 && cur != c && pts.size() < 4; ++steps)
+    {
+      const double d = length_between(r.point(cur), x0);
+      if(d > far * d0) break;
+      if(d >= near * d0) pts.push_back(r.point(cur));
+      if(degree(cur) < 2) break;
+      if(prev != c && (back == nullptr || length_between(r.point(prev), r.point(cur)) >= near * d0)) back = r.point(prev);
+      Index next;
+      if(degree(cur) == 2) next = adjacent[begin[cur]] == prev ? adjacent[begin[cur] + 1] : adjacent[begin[cur]];
+      else next = straightest(cur, prev, back != nullptr ? back : r.point(prev));
+      if(next == no_index) break;
+      const double* p1 = r.point(cur);
+      const double* p2 = r.point(next);
+      if(back != nullptr && length_between(p1, p2) >= near * d0)
+      {
+        const double* p0 = back;
+        double in = 0, out = 0, dot = 0;
+        for(int j = 0; j < 3; ++j)
+        {
+          in += (p1[j] - p0[j]) * (p1[j] - p0[j]);
+          out += (p2[j] - p1[j]) * (p2[j] - p1[j]);
+          dot += (p1[j] - p0[j]) * (p2[j] - p1[j]);
+        }
+        if(!(dot > parallel * std::sqrt(in * out))) break;
+      }
+      prev = cur;
+      cur = next;
+    }
+    for(; pts.size() >= 2; pts.pop_back())
+      if(fit_axis_line(pts, 0.15 * d0, l)) return true;
+    return false;
+  };
+
+
+  // Per node, where it would go, and how far that is.
+  std::vector<double> target(r.xyz.size());
+  std::vector<double> shift(nodes, -1), support(nodes, 0);
+  std::vector<Axis_line> lines(2);
+  for(Index c = 0; c < nodes; ++c)
+  {
+    if(degree(c) != 2) continue;
+    const double* x0 = r.point(c);
+    if(!inside(x0)) continue;
+    const double d0 = depth(x0);
+    const Index a = adjacent[begin[c]], b = adjacent[begin[c] + 1];
+    if(!arm_line(c, a, x0, d0, lines[0]) || !arm_line(c, b, x0, d0, lines[1])) continue;
+    const double cosine = lines[0].u[0] * lines[1].u[0] + lines[0].u[1] * lines[1].u[1] + lines[0].u[2] * lines[1].u[2];
+    if(!(std::abs(cosine) < parallel)) continue;
+    double* y = &target[3 * std::size_t(c)];
+    if(!nearest_point_to_lines(lines, x0, y)) continue;
+    const double moved_by = length_between(y, x0);
+    if(!(moved_by > 0.1 * d0 && moved_by <= reach * d0) || !inside(y)) continue;
+    const double dy = depth(y);
+    if(!(dy >= 0.95 * d0) || !(distance_to_line(y, lines[0].m, lines[0].u) <= 0.25 * dy) ||
+       !(distance_to_line(y, lines[1].m, lines[1].u) <= 0.25 * dy) || !sees(y, r.point(a)) || !sees(y, r.point(b)))
+      continue;
+    shift[c] = moved_by;
+    support[c] = lines[0].weight + lines[1].weight;
+  }
+  // One node per corner: the one whose lines have the most nodes, then the
+  // nearest to its corner, moves first, and a node next to one that moved
+  // stays.
+  std::vector<Index> order;
+  for(Index c = 0; c < nodes; ++c)
+    if(shift[c] >= 0) order.push_back(c);
+  std::sort(order.begin(), order.end(), [&](Index x, Index y) {
+    if(support[x] != support[y]) return support[x] > support[y];
+    return shift[x] < shift[y] || (shift[x] == shift[y] && x < y);
+  });
+  std::vector<double> placed(r.xyz);
+  std::vector<char> moved(nodes, 0);
+  std::size_t count = 0;
+  for(Index c : order)
+  {
+    if(moved[adjacent[begin[c]]] || moved[adjacent[begin[c] + 1]]) continue;
+    for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = target[3 * std::size_t(c) + j];
+    moved[c] = 1;
+    ++count;
+  }
+  r.xyz.swap(placed);
+  if(count > 0 && r.sight_node.size() == r.vertex_node.size())
+    for(std::size_t v = 0; v < r.vertex_node.size(); ++v)
+      if(r.sight_node[v] != no_index && moved[r.sight_node[v]]) r.sight_node[v] = no_index;
+  return count;
+}
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif // CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_CORNER_NODES_H
