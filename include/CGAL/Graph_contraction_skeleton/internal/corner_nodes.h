@@ -122,7 +122,6 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
     return false;
   };
 
-
   // Per node, where it would go, and how far that is.
   std::vector<double> target(r.xyz.size());
   std::vector<double> shift(nodes, -1), support(nodes, 0);
