@@ -48,12 +48,13 @@
 //     moves to where its arms' axes meet, and the rings within its ball onto
 //     the segments from there along the arms; the band round a thin tube's
 //     base on a thick body moves to where the tube's axis meets the body's;
-//     last, an edge that passes close to the surface (it cuts the inside of
+//     then an edge that passes close to the surface (it cuts the inside of
 //     a corner) gets a node where the climb from its shallowest point ends,
 //     with a cluster of its own, and so does an edge beside the axis, where
 //     that climb ends away from it, and an edge that leaves the shape, the
 //     climb starting just inside the surface below it
-//     (medial_edge_subdivision.h).
+//     (medial_edge_subdivision.h); last, a bend's node moves to where its
+//     arms' fitted lines cross (corner_nodes.h).
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries

@@ -61,25 +61,28 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
   }
   auto degree = [&](Index c) { return begin[c + 1] - begin[c]; };
   const double parallel = std::cos(min_turn);
+  // The cosine of the turn at p1 from p0 -> p1 to p1 -> p2 (-1 for a
+  // step of length 0).
+  auto turn_cosine = [](const double* p0, const double* p1, const double* p2) {
+    double in = 0, out = 0, dot = 0;
+    for(int j = 0; j < 3; ++j)
+    {
+      in += (p1[j] - p0[j]) * (p1[j] - p0[j]);
+      out += (p2[j] - p1[j]) * (p2[j] - p1[j]);
+      dot += (p1[j] - p0[j]) * (p2[j] - p1[j]);
+    }
+    return in > 0 && out > 0 ? dot / std::sqrt(in * out) : -1.;
+  };
   // The neighbour of `cur` (not `prev`) straightest on from the direction
   // `from` -> cur.
   auto straightest = [&](Index cur, Index prev, const double* from) {
     Index best = no_index;
     double best_cos = -2;
-    const double* p1 = r.point(cur);
     for(Index i = begin[cur]; i < begin[cur + 1]; ++i)
     {
       const Index q = adjacent[i];
       if(q == prev) continue;
-      const double* p2 = r.point(q);
-      double in = 0, out = 0, dot = 0;
-      for(int j = 0; j < 3; ++j)
-      {
-        in += (p1[j] - from[j]) * (p1[j] - from[j]);
-        out += (p2[j] - p1[j]) * (p2[j] - p1[j]);
-        dot += (p1[j] - from[j]) * (p2[j] - p1[j]);
-      }
-      const double cosine = in > 0 && out > 0 ? dot / std::sqrt(in * out) : -1;
+      const double cosine = turn_cosine(from, r.point(cur), r.point(q));
       if(cosine > best_cos) { best_cos = cosine; best = q; }
     }
     return best;
@@ -100,20 +103,9 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
       if(degree(cur) == 2) next = adjacent[begin[cur]] == prev ? adjacent[begin[cur] + 1] : adjacent[begin[cur]];
       else next = straightest(cur, prev, back != nullptr ? back : r.point(prev));
       if(next == no_index) break;
-      const double* p1 = r.point(cur);
-      const double* p2 = r.point(next);
-      if(back != nullptr && length_between(p1, p2) >= near * d0)
-      {
-        const double* p0 = back;
-        double in = 0, out = 0, dot = 0;
-        for(int j = 0; j < 3; ++j)
-        {
-          in += (p1[j] - p0[j]) * (p1[j] - p0[j]);
-          out += (p2[j] - p1[j]) * (p2[j] - p1[j]);
-          dot += (p1[j] - p0[j]) * (p2[j] - p1[j]);
-        }
-        if(!(dot > parallel * std::sqrt(in * out))) break;
-      }
+      if(back != nullptr && length_between(r.point(cur), r.point(next)) >= near * d0 &&
+         !(turn_cosine(back, r.point(cur), r.point(next)) > parallel))
+        break;
       prev = cur;
       cur = next;
     }
