@@ -403,6 +403,24 @@ BOOST_AUTO_TEST_CASE(a_loops_corners_stay_under_noise_and_remeshing)
   }
 }
 
+// A junction whose arms are long and straight goes where their lines meet,
+// after the edge subdivision and the corners: genus2 remeshed at half its
+// edge length had a T junction 0.13 along the rail from the rung's axis, and
+// its skeleton lay 2.41% of the diagonal from the clean mesh's (0.84% with
+// the junction on the lines) in the quality benchmark's copy.
+BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet)
+{
+  gcs_test::Shape clean = catalogue_shape("genus2");
+  const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
+  gcs_test::Shape s = catalogue_shape("genus2");
+  remesh(s, 0.5);
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  check_truth_targets(against_truth(s, r.skeleton));
+  const double diagonal = bounding_box_diagonal(clean.mesh);
+  const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
+  BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+}
+
 // Where a thin tube enters a thick body that has no other arm, the band
 // round the tube's base is a piece of degree 2 whose level curves' centroid
 // lies off both axes: on thin_tube_on_body remeshed at twice its edge length

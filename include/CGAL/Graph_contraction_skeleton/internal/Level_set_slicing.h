@@ -54,7 +54,8 @@
 //     that climb ends away from it, and an edge that leaves the shape, the
 //     climb starting just inside the surface below it
 //     (medial_edge_subdivision.h); last, a bend's node moves to where its
-//     arms' fitted lines cross (corner_nodes.h).
+//     arms' fitted lines cross, and a junction's, where all its arms have
+//     long lines, to the point nearest them (corner_nodes.h).
 //
 // The pieces are a clustering of the surface like the converged one; the
 // caller checks the result (per component, cycle rank = genus) and tries

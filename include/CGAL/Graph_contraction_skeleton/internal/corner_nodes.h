@@ -11,6 +11,8 @@
 // the edge subdivision's climb left it, up to a radius from the corner, and
 // its edges cut the corner by a different amount on every copy of the mesh.
 // The lines fitted to the nodes of the two stretches cross at the corner.
+// A junction is a corner of three arms or more: where every arm's line is
+// long enough to trust, its node moves to the point nearest all of them.
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_CORNER_NODES_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_CORNER_NODES_H
@@ -41,14 +43,19 @@ namespace internal {
 /// `d0` and at most `reach` times `d0` away, inside (`inside(p)`), at least
 /// 0.95 times as deep (`depth(p)`), within a quarter of its depth of both
 /// lines and in sight of both neighbours (`sees(p, q)`: the segment stays
-/// inside). One node per corner moves: the candidates whose lines hold the
-/// most nodes first, then the nearest to their point; a node next to one
-/// that moved stays. A moved node's vertices lose what r.sight_node recorded
-/// of their sight of it. Returns the number moved.
+/// inside). A junction (three to six edges) is a candidate on the same
+/// tests, with one line per arm, if every arm has a line fitted to nodes
+/// spanning at least `junction_span` times `d0` and two of the lines cross
+/// at more than `min_turn` (the arms of a junction often hold a few nodes
+/// side by side at the next junction, whose line points anywhere). One node
+/// per corner moves: the candidates whose lines hold the most nodes first,
+/// then the nearest to their point; a node next to one that moved stays. A
+/// moved node's vertices lose what r.sight_node recorded of their sight of
+/// it. Returns the number moved.
 template <class Inside, class Depth, class Sees>
 std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& inside, const Depth& depth,
                                           const Sees& sees, double min_turn = 0.35, double reach = 2,
-                                          double near = 0.5, double far = 6)
+                                          double near = 0.5, double far = 6, double junction_span = 3)
 {
   const std::size_t nodes = r.number_of_nodes();
   // Adjacency, compressed.
@@ -88,7 +95,7 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
     return best;
   };
   // The line of the arm from c through its neighbour `first`.
-  auto arm_line = [&](Index c, Index first, const double* x0, double d0, Axis_line& l) {
+  auto arm_line = [&](Index c, Index first, const double* x0, double d0, double span, Axis_line& l) {
     std::vector<const double*> pts;
     Index prev = c, cur = first;
     const double* back = nullptr;  // the last node walked at least near * d0 before cur
@@ -110,34 +117,44 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
       cur = next;
     }
     for(; pts.size() >= 2; pts.pop_back())
-      if(fit_axis_line(pts, 0.15 * d0, l)) return true;
+      if(length_between(pts.front(), pts.back()) >= span * d0 && fit_axis_line(pts, 0.15 * d0, l)) return true;
     return false;
+  };
+  auto crosses = [&](const Axis_line& l, const Axis_line& m) {
+    return std::abs(l.u[0] * m.u[0] + l.u[1] * m.u[1] + l.u[2] * m.u[2]) < parallel;
   };
 
   // Per node, where it would go, and how far that is.
   std::vector<double> target(r.xyz.size());
   std::vector<double> shift(nodes, -1), support(nodes, 0);
-  std::vector<Axis_line> lines(2);
+  std::vector<Axis_line> lines;
   for(Index c = 0; c < nodes; ++c)
   {
-    if(degree(c) != 2) continue;
+    const std::size_t arms = degree(c);
+    if(arms < 2 || arms > 6) continue;
     const double* x0 = r.point(c);
     if(!inside(x0)) continue;
     const double d0 = depth(x0);
-    const Index a = adjacent[begin[c]], b = adjacent[begin[c] + 1];
-    if(!arm_line(c, a, x0, d0, lines[0]) || !arm_line(c, b, x0, d0, lines[1])) continue;
-    const double cosine = lines[0].u[0] * lines[1].u[0] + lines[0].u[1] * lines[1].u[1] + lines[0].u[2] * lines[1].u[2];
-    if(!(std::abs(cosine) < parallel)) continue;
+    const double span = arms == 2 ? 0. : junction_span;
+    lines.resize(arms);
+    bool all = true, crossing = false;
+    for(std::size_t i = 0; i < arms && all; ++i) all = arm_line(c, adjacent[begin[c] + i], x0, d0, span, lines[i]);
+    if(!all) continue;
+    for(std::size_t i = 0; i < arms; ++i)
+      for(std::size_t j = i + 1; j < arms; ++j) crossing = crossing || crosses(lines[i], lines[j]);
+    if(!crossing) continue;
     double* y = &target[3 * std::size_t(c)];
     if(!nearest_point_to_lines(lines, x0, y)) continue;
     const double moved_by = length_between(y, x0);
     if(!(moved_by > 0.1 * d0 && moved_by <= reach * d0) || !inside(y)) continue;
     const double dy = depth(y);
-    if(!(dy >= 0.95 * d0) || !(distance_to_line(y, lines[0].m, lines[0].u) <= 0.25 * dy) ||
-       !(distance_to_line(y, lines[1].m, lines[1].u) <= 0.25 * dy) || !sees(y, r.point(a)) || !sees(y, r.point(b)))
-      continue;
+    bool fits = dy >= 0.95 * d0;
+    for(std::size_t i = 0; i < arms && fits; ++i)
+      fits = distance_to_line(y, lines[i].m, lines[i].u) <= 0.25 * dy && sees(y, r.point(adjacent[begin[c] + i]));
+    if(!fits) continue;
     shift[c] = moved_by;
-    support[c] = lines[0].weight + lines[1].weight;
+    support[c] = 0;
+    for(const Axis_line& l : lines) support[c] += l.weight;
   }
   // One node per corner: the one whose lines have the most nodes, then the
   // nearest to its corner, moves first, and a node next to one that moved
@@ -154,7 +171,9 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
   std::size_t count = 0;
   for(Index c : order)
   {
-    if(moved[adjacent[begin[c]]] || moved[adjacent[begin[c] + 1]]) continue;
+    bool beside_moved = false;
+    for(Index i = begin[c]; i < begin[c + 1]; ++i) beside_moved = beside_moved || moved[adjacent[i]];
+    if(beside_moved) continue;
     for(int j = 0; j < 3; ++j) placed[3 * std::size_t(c) + j] = target[3 * std::size_t(c) + j];
     moved[c] = 1;
     ++count;
