@@ -421,6 +421,23 @@ BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet)
   BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
 }
 
+// An elbow of two radii: a tube of radius 0.3 turns a right angle into one
+// of 0.2, and the thick tube's end cap sticks out past the thin one. Its end
+// piece was kept as a spur (3 leaves of 2, node error p95 0.465): the climb
+// to the cap's centre stopped on the lip between cap and thin tube, 0.08
+// deep, so the cap looked like the end of a thin arm sticking out of the
+// junction's balls, before an end's radius became at least that of the
+// largest ball inside the shape touching its tip (sticks_out_as_an_arm()).
+BOOST_AUTO_TEST_CASE(an_elbow_of_two_radii_has_no_spur)
+{
+  using P = gcs_test::K::Point_3;
+  gcs_test::Shape s = gcs_test::tube_network(std::vector<P>{P(0, 0, 0), P(2.5, 0, 0), P(2.5, 2, 0)},
+                                             std::vector<std::pair<int, int> >{{0, 1}, {1, 2}},
+                                             std::vector<double>{0.3, 0.2}, 0.04);
+  const Result r = check_closed_shape("elbow", s.mesh, s.genus);
+  check_truth_targets(against_truth(s, r.skeleton));
+}
+
 // Where a thin tube enters a thick body that has no other arm, the band
 // round the tube's base is a piece of degree 2 whose level curves' centroid
 // lies off both axes: on thin_tube_on_body remeshed at twice its edge length

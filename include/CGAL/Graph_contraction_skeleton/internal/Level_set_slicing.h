@@ -27,7 +27,8 @@
 //  4. bumps, ends shorter than a cap, patches whose base runs along the
 //     surface, and tongues where two fronts met join their neighbour; an
 //     end on a junction stays when its tip sticks out of the junction's
-//     ball by its own radius (a short arm); a ring next to a junction whose
+//     ball by its own radius (a short arm; the radius at least that of the
+//     largest ball touching its tip); a ring next to a junction whose
 //     node lies near the surface (a band across the junction's ball beyond
 //     a thin arm's base) joins the junction, and so do two junctions whose
 //     nodes share one ball, of which one lies near the surface, or of which
@@ -641,13 +642,30 @@ private:
       // An end on a junction is an arm when its tip sticks out of the
       // junction's ball by at least its own radius, whatever the tests above
       // say: a short arm's end piece can be a thin oblique patch of its cap.
-      if(!bend && protruding.of(c) >= 1.0) continue;
+      if(!bend && sticks_out_as_an_arm(protruding, c)) continue;
       uf.unite(b, c);
       ++merged;
     }
     if(merged == 0) return false;
     pieces_.join(uf);
     return true;
+  }
+
+  /// Whether the tip of end `c` sticks out of the balls around the junction
+  /// it hangs from by at least the end's radius (End_protrusion), that
+  /// radius being at least that of the largest ball inside the shape that
+  /// touches the tip (inscribed_ball_radius(), from twice the junction's
+  /// depth). Where a thick tube's end cap sticks out past a thinner tube
+  /// that leaves it sideways (an elbow of two radii), the climb to the cap's
+  /// centre stops on the lip between them, and the cap looked like the end
+  /// of an arm a quarter as thick.
+  bool sticks_out_as_an_arm(const End_protrusion& protruding, Index c) const
+  {
+    double J[3], r_arm;
+    Index tip;
+    const double out = protruding.of(c, J, r_arm, tip);
+    if(!(out >= 1.0)) return false;
+    return !(out * r_arm < inscribed_ball_radius(tip, 2 * probe_.depth(J)));
   }
 
   /// Grows the cap of tip `m` in piece `c` (the vertices above `floor_value`
