@@ -663,9 +663,10 @@ private:
   {
     double J[3], r_arm;
     Index tip;
-    const double out = protruding.of(c, J, r_arm, tip);
-    if(!(out >= 1.0)) return false;
-    return !(out * r_arm < inscribed_ball_radius(tip, 2 * probe_.depth(J)));
+    const double in_own_radii = protruding.of(c, J, r_arm, tip);  // negative where it does not apply
+    if(!(in_own_radii >= 1.0)) return false;
+    const double out = in_own_radii * r_arm;
+    return !(out < inscribed_ball_radius(tip, 2 * probe_.depth(J)));
   }
 
   /// Grows the cap of tip `m` in piece `c` (the vertices above `floor_value`
