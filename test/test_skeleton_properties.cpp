@@ -218,6 +218,27 @@ void check_truth_targets(const gcs::Ground_truth_evaluation& e, bool leaves = tr
   BOOST_TEST(e.node_error_mean <= 0.06);
   BOOST_TEST(e.node_error_p95 <= 0.20);
 }
+
+/// The stability target: `copy`'s skeleton within 2% of `diagonal`
+/// (the clean mesh's bounding-box diagonal) of `clean`'s.
+void check_near_clean(const Result& clean, const Result& copy, double diagonal)
+{
+  const double h = gcs::skeleton_hausdorff_distance(clean.skeleton, copy.skeleton);
+  BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+}
+
+/// Catalogue shape `name` remeshed at `factor` times its mean edge length:
+/// the copy meets the truth targets and stays near the clean skeleton.
+void check_remeshed_copy(const std::string& name, double factor)
+{
+  gcs_test::Shape clean = catalogue_shape(name);
+  const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
+  gcs_test::Shape s = catalogue_shape(name);
+  remesh(s, factor);
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  check_truth_targets(against_truth(s, r.skeleton));
+  check_near_clean(c, r, bounding_box_diagonal(clean.mesh));
+}
 } // namespace
 
 BOOST_AUTO_TEST_CASE(whole_catalogue)
@@ -365,11 +386,7 @@ BOOST_AUTO_TEST_CASE(remeshed_copies_keep_the_clean_skeleton)
       gcs_test::Shape s = catalogue_shape(name);
       remesh(s, factor);
       const Result r = check_closed_shape(s.name, s.mesh, s.genus);
-      BOOST_TEST_CONTEXT(name << " remeshed at " << factor << "x")
-      {
-        const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
-        BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
-      }
+      BOOST_TEST_CONTEXT(name << " remeshed at " << factor << "x") { check_near_clean(c, r, diagonal); }
     }
   }
 }
@@ -397,8 +414,7 @@ BOOST_AUTO_TEST_CASE(a_loops_corners_stay_under_noise_and_remeshing)
     BOOST_TEST_CONTEXT("loops_1 " << (noisy ? "with 1% noise" : "remeshed at 2x"))
     {
       check_truth_targets(against_truth(s, r.skeleton));
-      const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
-      BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+      check_near_clean(c, r, diagonal);
     }
   }
 }
@@ -408,18 +424,16 @@ BOOST_AUTO_TEST_CASE(a_loops_corners_stay_under_noise_and_remeshing)
 // edge length had a T junction 0.13 along the rail from the rung's axis, and
 // its skeleton lay 2.41% of the diagonal from the clean mesh's (0.84% with
 // the junction on the lines) in the quality benchmark's copy.
-BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet)
-{
-  gcs_test::Shape clean = catalogue_shape("genus2");
-  const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
-  gcs_test::Shape s = catalogue_shape("genus2");
-  remesh(s, 0.5);
-  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
-  check_truth_targets(against_truth(s, r.skeleton));
-  const double diagonal = bounding_box_diagonal(clean.mesh);
-  const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
-  BOOST_TEST(h <= 0.02 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
-}
+BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet) { check_remeshed_copy("genus2", 0.5); }
+
+// On tube_junction_3 remeshed at three times its edge length, the distance's
+// source ring lies at the base of the arm of radius 0.5, and that arm's end
+// piece (a band and a half) joined it: the level a cap below the tip was
+// then met on both sides of the source, and the arm ended halfway along
+// itself (recall 0.913, 16% of the diagonal from the clean skeleton),
+// before an end of a band or more beside the source ring stayed an end
+// (prune_short_ends()).
+BOOST_AUTO_TEST_CASE(an_arm_beside_the_source_ring_reaches_its_cap) { check_remeshed_copy("tube_junction_3", 3.); }
 
 // An elbow of two radii: a tube of radius 0.3 turns a right angle into one
 // of 0.2, and the thick tube's end cap sticks out past the thin one. Its end

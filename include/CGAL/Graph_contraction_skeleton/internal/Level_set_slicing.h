@@ -28,7 +28,8 @@
 //     surface, and tongues where two fronts met join their neighbour; an
 //     end on a junction stays when its tip sticks out of the junction's
 //     ball by its own radius (a short arm; the radius at least that of the
-//     largest ball touching its tip); a ring next to a junction whose
+//     largest ball touching its tip), and so does an end of a band or more
+//     next to the ring that holds the source; a ring next to a junction whose
 //     node lies near the surface (a band across the junction's ball beyond
 //     a thin arm's base) joins the junction, and so do two junctions whose
 //     nodes share one ball, of which one lies near the surface, or of which
@@ -609,6 +610,7 @@ private:
         w[c] += 1;
       }
     const End_protrusion protruding = protrusion();
+    const std::vector<char> source = holds_source();
     Union_find uf(pieces_.size());
     std::size_t merged = 0;
     for(Index c = 0; c < pieces_.size(); ++c)
@@ -616,6 +618,14 @@ private:
       if(pieces_.degree(c) != 1) continue;
       const Index b = *pieces_.adj_begin(c);
       if(pieces_.degree(b) == 1) continue;  // two pieces in all
+      // The ring that holds the distance's source has values rising on both
+      // of its sides: an end of a band or more beside it is an arm's end
+      // measured from there, and stays. Joined to it, the piece would span
+      // both sides of the source, the level a cap below its tip would be
+      // met on both, and its node would lie between them (tube_junction_3
+      // remeshed at three times its edge length: an arm of radius 0.5
+      // ended halfway along it, recall 0.91).
+      if(pieces_.degree(b) == 2 && source[b] && !source[c] && vmax[c] - vmin[c] >= spacing_) continue;
       // The tip's height above where the end starts, in local radii: on a
       // junction, less than one is a bump; on a tube, an end shorter than a
       // cap joins the previous ring, which then holds the cap's centre.
