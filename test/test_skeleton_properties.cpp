@@ -435,6 +435,14 @@ BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet) { check_remeshed
 // (prune_short_ends()).
 BOOST_AUTO_TEST_CASE(an_arm_beside_the_source_ring_reaches_its_cap) { check_remeshed_copy("tube_junction_3", 3.); }
 
+// On loops_1 remeshed at half its edge length, the first slicing's pieces
+// went wrong: one spanned a side of the loop with its node at the far
+// corner, and the edge from it ran across the loop's hole (recall 0.68, 32%
+// of the diagonal from the clean skeleton), before a slicing with an edge
+// that far outside the shape was kept only where no other attempt had the
+// input's topology without one (here the slicing from the extreme vertex).
+BOOST_AUTO_TEST_CASE(no_edge_runs_across_a_loops_hole) { check_remeshed_copy("loops_1", 0.5); }
+
 // An elbow of two radii: a tube of radius 0.3 turns a right angle into one
 // of 0.2, and the thick tube's end cap sticks out past the thin one. Its end
 // piece was kept as a spur (3 leaves of 2, node error p95 0.465): the climb

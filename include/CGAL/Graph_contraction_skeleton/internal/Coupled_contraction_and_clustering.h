@@ -17,6 +17,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
 #include <CGAL/Graph_contraction_skeleton/internal/node_placement.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Topology_certificate.h>
 #include <CGAL/Graph_contraction_skeleton/internal/seed_selection.h>
@@ -324,10 +325,12 @@ public:
 
   /// The slicing, made once: from the source rings, else from the extreme
   /// vertex, then both with bands twice and four times as many edges wide,
-  /// until one has the input's topology. Reads only the surface, its
-  /// topology and the depth queries, so it may run beside the iterations.
-  /// Cancelled (run() sets slicing_cancelled_), it stops between steps and
-  /// leaves nothing sliced, so that a later call starts again.
+  /// until one has the input's topology and no edge that runs far outside
+  /// the shape (far_outside); if none has both, the first with the input's
+  /// topology. Reads only the surface, its topology and the depth
+  /// queries, so it may run beside the iterations. Cancelled (run() sets
+  /// slicing_cancelled_), it stops between steps and leaves nothing sliced,
+  /// so that a later call starts again.
   void slice_surface()
   {
     if(sliced_) return;
@@ -340,6 +343,8 @@ public:
                               },
                               [this]() { return slicing_cancelled_.load(); }, settings_.parallel);
     slicing_has_input_topology_ = false;
+    Refined_skeleton first_with_topology;
+    bool has_first = false;
     for(int attempt = 0; attempt < 6 && !slicing_has_input_topology_; ++attempt)
     {
       const double edges_per_band[3] = {1.5, 3., 6.};
@@ -350,6 +355,17 @@ public:
         return;
       }
       slicing_has_input_topology_ = has_input_topology(slicing_);
+      if(slicing_has_input_topology_ && longest_part_outside(slicing_, depth) > far_outside)
+      {
+        if(!has_first) first_with_topology = slicing_;
+        has_first = true;
+        slicing_has_input_topology_ = false;
+      }
+    }
+    if(!slicing_has_input_topology_ && has_first)
+    {
+      slicing_ = std::move(first_with_topology);
+      slicing_has_input_topology_ = true;
     }
     if(slicing_has_input_topology_) reliable_ = make_reliable(slicing_);
     sliced_ = true;
@@ -476,6 +492,47 @@ public:
       if(pieces[c] != 1 || edges[c] - nodes[c] + 1 != genus) return false;
     }
     return true;
+  }
+
+  /// The longest part outside the shape of an edge of `r` between nodes of
+  /// a closed component, over the shape's diameter (measured as twice the
+  /// largest distance of a vertex from the vertices' centroid, which does
+  /// not change under rotation); 0 if every edge stays inside. The part
+  /// outside is measured at 32 points along the edges that cross the
+  /// surface.
+  double longest_part_outside(const Refined_skeleton& r, const Interior_depth& depth) const
+  {
+    const std::size_t n = surface_.number_of_vertices();
+    if(n == 0 || depth.empty()) return 0;
+    double centroid[3] = {0, 0, 0};
+    for(Index v = 0; v < n; ++v)
+      for(int j = 0; j < 3; ++j) centroid[j] += surface_.point(v)[j] / double(n);
+    double radius = 0;
+    for(Index v = 0; v < n; ++v) radius = std::max(radius, length_between(surface_.point(v), centroid));
+    if(!(radius > 0)) return 0;
+    const std::vector<char>& closed_vertex = closed_vertices();
+    std::vector<char> closed_node(r.number_of_nodes(), 1);
+    for(Index v = 0; v < n; ++v)
+      if(!closed_vertex[v]) closed_node[r.vertex_node[v]] = 0;
+    constexpr int samples = 32;
+    double longest = 0;
+    for(const auto& e : r.edges)
+    {
+      if(!closed_node[e[0]] || !closed_node[e[1]]) continue;
+      const double *a = r.point(e[0]), *b = r.point(e[1]);
+      const double length = length_between(a, b);
+      if(length <= longest * 2 * radius || !depth.crosses_surface(a, b)) continue;
+      int outside = 0;
+      for(int k = 0; k < samples; ++k)
+      {
+        const double t = (k + 0.5) / samples;
+        double p[3];
+        for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+        outside += !depth.is_strictly_inside(p);
+      }
+      longest = std::max(longest, length * outside / samples / (2 * radius));
+    }
+    return longest;
   }
 
   /// The skeleton that is output: the refined one after run(), else K.
@@ -1060,6 +1117,18 @@ private:
   unsigned iterations_ = 0;
   unsigned stalled_steps_ = 0;
   static constexpr std::size_t max_blocked_merges = 4;
+  // A slicing with an edge whose part outside the shape exceeds this
+  // fraction of its diameter (longest_part_outside()) is kept only if no
+  // other attempt has the input's topology without one: its pieces went
+  // wrong, one of them spanning a side of a handle's hole with its node at
+  // the far corner and its edge across the hole (loops_1 remeshed at half
+  // its edge length: 0.45, recall 0.68; the slicing from the extreme vertex
+  // has none, recall 1). An edge that cuts a corner or a bend leaves the
+  // shape by less: on the closed meshes of CGAL's data and of ../shared at
+  // most 0.18 (elk), on the generated shapes and their noisy and remeshed
+  // copies at most 0.034, and 0.20 and 0.27 on two of them remeshed at four
+  // times their edge length.
+  static constexpr double far_outside = 0.25;
   std::size_t fewest_nodes_ = 0;
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
