@@ -443,6 +443,17 @@ BOOST_AUTO_TEST_CASE(an_arm_beside_the_source_ring_reaches_its_cap) { check_reme
 // input's topology without one (here the slicing from the extreme vertex).
 BOOST_AUTO_TEST_CASE(no_edge_runs_across_a_loops_hole) { check_remeshed_copy("loops_1", 0.5); }
 
+// A mesh of under a thousand vertices is sliced on its midpoint subdivision.
+// Sliced as it was, the capsule remeshed at four times its edge length (105
+// vertices) ended 1.4 radii short of its caps (recall 0.89, 13.7% of the
+// diagonal from the clean skeleton), and tube_junction_4 at three times (524
+// vertices) lost its short arm (3 leaves of 4, recall 0.92).
+BOOST_AUTO_TEST_CASE(a_small_mesh_is_sliced_on_its_subdivision)
+{
+  check_remeshed_copy("capsule", 4.);
+  check_remeshed_copy("tube_junction_4", 3.);
+}
+
 // An elbow of two radii: a tube of radius 0.3 turns a right angle into one
 // of 0.2, and the thick tube's end cap sticks out past the thin one. Its end
 // piece was kept as a spur (3 leaves of 2, node error p95 0.465): the climb
@@ -794,6 +805,19 @@ BOOST_AUTO_TEST_CASE(blind_vertices_get_a_node_on_an_edge)
       BOOST_TEST(on_segment >= r.report.nodes_added_on_edges);
     }
   }
+}
+
+// eight.off has 315 vertices: sliced as it was, its upper loop became a
+// thin triangle beside the junction, and 83.5% of the vertices saw their
+// own node; sliced on its midpoint subdivision, 98.1%. The bound is a little
+// under the measured value.
+BOOST_AUTO_TEST_CASE(eights_loops_go_round_its_holes)
+{
+  Mesh mesh = read_cgal_mesh("eight.off");
+  const Result r = check_closed_shape("eight.off", mesh, 2);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
+  BOOST_TEST(e.reliability_own_node >= 0.97);
+  BOOST_TEST(e.fraction_edges_inside >= 0.85);
 }
 
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)

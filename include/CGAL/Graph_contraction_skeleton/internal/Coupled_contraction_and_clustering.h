@@ -16,6 +16,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Lloyd_clustering.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Skeleton_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Stopwatch.h>
+#include <CGAL/Graph_contraction_skeleton/internal/midpoint_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/node_placement.h>
 #include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
@@ -335,11 +336,25 @@ public:
   {
     if(sliced_) return;
     const Interior_depth& depth = this->depth();
-    Level_set_slicing slicing(surface_, topo_, [&depth](const double* p) { return depth.is_strictly_inside(p); },
-                              [&depth](const double* p, double* q, Index& hint) { depth.closest_point(p, q, hint); },
-                              [&depth](const double* a, const double* b) { return depth.crosses_surface(a, b); },
-                              [this, &depth](const double* x, Index v, double x_depth) {
-                                return depth.sees(x, v, surface_.point(v), Interior_depth::clear_radius_at_depth(x_depth));
+    // A small mesh is sliced on its midpoint subdivision, with depth
+    // queries of its own (midpoint_subdivision.h).
+    const bool subdivide = surface_.number_of_vertices() < subdivide_below && !surface_.triangles.empty();
+    Surface_graph fine;
+    Input_topology fine_topology;
+    std::unique_ptr<Interior_depth> fine_depth;
+    if(subdivide)
+    {
+      midpoint_subdivision(surface_, fine, fine_topology);
+      fine_depth.reset(new Interior_depth(fine, fine_topology.triangle_flipped));
+    }
+    const Surface_graph& sliced = subdivide ? fine : surface_;
+    const Interior_depth& probe = subdivide ? *fine_depth : depth;
+    Level_set_slicing slicing(sliced, subdivide ? fine_topology : topo_,
+                              [&probe](const double* p) { return probe.is_strictly_inside(p); },
+                              [&probe](const double* p, double* q, Index& hint) { probe.closest_point(p, q, hint); },
+                              [&probe](const double* a, const double* b) { return probe.crosses_surface(a, b); },
+                              [&sliced, &probe](const double* x, Index v, double x_depth) {
+                                return probe.sees(x, v, sliced.point(v), Interior_depth::clear_radius_at_depth(x_depth));
                               },
                               [this]() { return slicing_cancelled_.load(); }, settings_.parallel);
     slicing_has_input_topology_ = false;
@@ -354,6 +369,7 @@ public:
         slicing_ = Refined_skeleton();
         return;
       }
+      if(subdivide) restrict_to_coarse_vertices(surface_, fine, slicing_);
       slicing_has_input_topology_ = has_input_topology(slicing_);
       if(slicing_has_input_topology_ && longest_part_outside(slicing_, depth) > far_outside)
       {
@@ -1129,6 +1145,15 @@ private:
   // copies at most 0.034, and 0.20 and 0.27 on two of them remeshed at four
   // times their edge length.
   static constexpr double far_outside = 0.25;
+  // Meshes of fewer vertices are sliced on their midpoint subdivision
+  // (slice_surface()). On the generated shapes' copies remeshed at three
+  // and four times their edge length: 24 targets gained on 11 copies, 5 lost
+  // on 3 (385 -> 404 of 476); on the 168 clean, noisy and remeshed ones,
+  // two copies under this size change and keep every target. Larger meshes
+  // gain less and lose more: on the 72 under 2500 vertices, the subdivided
+  // slicing lost targets on loops_1 remeshed at twice its edge length and
+  // genus5's copy too (doc/quality_history.md).
+  static constexpr std::size_t subdivide_below = 1000;
   std::size_t fewest_nodes_ = 0;
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
