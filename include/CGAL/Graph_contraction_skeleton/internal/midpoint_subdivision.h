@@ -25,6 +25,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -104,64 +105,46 @@ inline void restrict_to_coarse_vertices(const Surface_graph& g, const Surface_gr
     ++count[a];
   }
   std::vector<Index>& label = r.vertex_node;
-  std::vector<Index> part(n), stack;
-  std::vector<std::size_t> part_size;
-  std::vector<Index> part_node, largest(nodes);
+  std::vector<char> visited(n, 0);
+  std::vector<Index> order, start, around;
+  std::vector<std::vector<Index> > cluster(nodes);
   for(int round = 0; round < 8; ++round)
   {
-    // The connected parts of every cluster on g.
-    part.assign(n, Index(-1));
-    part_size.clear();
-    part_node.clear();
-    for(Index v = 0; v < n; ++v)
+    for(auto& c : cluster) c.clear();
+    for(Index v = 0; v < n; ++v) cluster[label[v]].push_back(v);
+    // Every part of a cluster but its largest joins the node that most of
+    // the part's neighbours outside it map to.
+    std::vector<std::pair<Index, Index> > moves;  // (vertex, new node)
+    for(Index a = 0; a < nodes; ++a)
     {
-      if(part[v] != Index(-1)) continue;
-      const Index id = Index(part_size.size());
-      part_size.push_back(0);
-      part_node.push_back(label[v]);
-      part[v] = id;
-      stack.assign(1, v);
-      while(!stack.empty())
+      connected_parts(g, cluster[a], [&](Index v) { return label[v] == a; }, visited, order, start);
+      if(start.size() <= 2) continue;  // one part, or none
+      std::size_t largest = 0;
+      for(std::size_t k = 1; k + 1 < start.size(); ++k)
+        if(start[k + 1] - start[k] > start[largest + 1] - start[largest]) largest = k;
+      for(std::size_t k = 0; k + 1 < start.size(); ++k)
       {
-        const Index u = stack.back();
-        stack.pop_back();
-        ++part_size[id];
-        for(const Index* q = g.neighbours_begin(u); q != g.neighbours_end(u); ++q)
-          if(part[*q] == Index(-1) && label[*q] == label[v]) { part[*q] = id; stack.push_back(*q); }
+        if(k == largest) continue;
+        around.clear();
+        for(Index h = start[k]; h < start[k + 1]; ++h)
+          for(const Index* q = g.neighbours_begin(order[h]); q != g.neighbours_end(order[h]); ++q)
+            if(label[*q] != a) around.push_back(label[*q]);
+        if(around.empty()) continue;
+        std::sort(around.begin(), around.end());
+        Index target = around[0];
+        std::size_t best_run = 0;
+        for(std::size_t i = 0; i < around.size();)
+        {
+          std::size_t j = i;
+          while(j < around.size() && around[j] == around[i]) ++j;
+          if(j - i > best_run) { best_run = j - i; target = around[i]; }
+          i = j;
+        }
+        for(Index h = start[k]; h < start[k + 1]; ++h) moves.emplace_back(order[h], target);
       }
     }
-    largest.assign(nodes, Index(-1));
-    for(Index id = 0; id < part_size.size(); ++id)
-    {
-      Index& l = largest[part_node[id]];
-      if(l == Index(-1) || part_size[id] > part_size[l]) l = id;
-    }
-    std::size_t with_parts = 0;
-    for(Index a = 0; a < nodes; ++a) with_parts += largest[a] != Index(-1);
-    if(part_size.size() == with_parts) break;  // every cluster is connected
-    // Every other part joins its neighbours' commonest node.
-    std::vector<std::vector<Index> > neighbour_nodes(part_size.size());
-    for(Index v = 0; v < n; ++v)
-      if(largest[label[v]] != part[v])
-        for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
-          if(label[*q] != label[v]) neighbour_nodes[part[v]].push_back(label[*q]);
-    std::vector<Index> target(part_size.size(), Index(-1));
-    for(Index id = 0; id < part_size.size(); ++id)
-    {
-      std::vector<Index>& around = neighbour_nodes[id];
-      if(around.empty()) continue;
-      std::sort(around.begin(), around.end());
-      std::size_t best_run = 0;
-      for(std::size_t i = 0; i < around.size();)
-      {
-        std::size_t j = i;
-        while(j < around.size() && around[j] == around[i]) ++j;
-        if(j - i > best_run) { best_run = j - i; target[id] = around[i]; }
-        i = j;
-      }
-    }
-    for(Index v = 0; v < n; ++v)
-      if(target[part[v]] != Index(-1)) label[v] = target[part[v]];
+    if(moves.empty()) break;  // every cluster is connected
+    for(const auto& m : moves) label[m.first] = m.second;
   }
 }
 
