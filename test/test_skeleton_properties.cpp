@@ -811,7 +811,7 @@ BOOST_AUTO_TEST_CASE(blind_vertices_get_a_node_on_an_edge)
 // thin triangle beside the junction, and 83.5% of the vertices saw their
 // own node; sliced on its midpoint subdivision, 98.1%. The bound is a little
 // under the measured value.
-BOOST_AUTO_TEST_CASE(eights_loops_go_round_its_holes)
+BOOST_AUTO_TEST_CASE(eights_vertices_see_their_nodes)
 {
   Mesh mesh = read_cgal_mesh("eight.off");
   const Result r = check_closed_shape("eight.off", mesh, 2);
