@@ -61,11 +61,11 @@ long mesh_genus(const Mesh& m)
 
 /// Describes the first violation of the mapping guarantees, or returns "".
 /// Every vertex is in exactly one node's `vertices`, that node is the one
-/// `node_of` gives, no node is empty, and each node's vertices are
-/// connected on the surface: through edges, and for polygonal faces through
-/// the face (two vertices of one face are neighbours).
+/// `node_of` gives, no node is empty, and, if `connected`, each node's
+/// vertices are connected on the surface: through edges, and for polygonal
+/// faces through the face (two vertices of one face are neighbours).
 template <class Mesh, class Skeleton, class NodeMap>
-std::string mapping_violation(const Mesh& mesh, const Skeleton& s, const NodeMap& node_of)
+std::string mapping_violation(const Mesh& mesh, const Skeleton& s, const NodeMap& node_of, bool connected = true)
 {
   using vd = typename boost::graph_traits<Mesh>::vertex_descriptor;
   std::map<vd, std::size_t> owner;
@@ -79,6 +79,7 @@ std::string mapping_violation(const Mesh& mesh, const Skeleton& s, const NodeMap
     }
   }
   if(owner.size() != num_vertices(mesh)) return "not every vertex is mapped";
+  if(!connected) return "";
   for(auto n : CGAL::make_range(vertices(s)))
   {
     // Breadth-first search inside the cluster.

@@ -44,7 +44,8 @@ namespace {
 using gcs_test::read_cgal_mesh;
 
 // Runs the free function with a std::map as vertex-to-node map and checks
-// the mapping guarantees; returns the report.
+// the mapping guarantees (clusters connected unless the report says that
+// vertices were mapped apart from their node's patch); returns the report.
 template <class M, class Skeleton, class NP = CGAL::parameters::Default_named_parameters>
 gcs::Skeletonization_report run_and_check_mapping(const M& mesh, Skeleton& skeleton,
                                                   const NP& nps = CGAL::parameters::default_values())
@@ -53,7 +54,7 @@ gcs::Skeletonization_report run_and_check_mapping(const M& mesh, Skeleton& skele
   std::map<vd, std::size_t> store;
   boost::associative_property_map<std::map<vd, std::size_t> > node(store);
   gcs::Skeletonization_report r = CGAL::extract_graph_contraction_skeleton(mesh, skeleton, node, nps);
-  BOOST_TEST(gcs_test::mapping_violation(mesh, skeleton, node) == "");
+  BOOST_TEST(gcs_test::mapping_violation(mesh, skeleton, node, r.vertices_mapped_apart == 0) == "");
   return r;
 }
 
@@ -314,7 +315,7 @@ BOOST_AUTO_TEST_CASE(isolated_vertices_are_their_own_nodes)
   std::map<Mesh::Vertex_index, std::size_t> store;
   boost::associative_property_map<std::map<Mesh::Vertex_index, std::size_t> > node(store);
   auto r = CGAL::extract_graph_contraction_skeleton(m, s, node);
-  BOOST_TEST(gcs_test::mapping_violation(m, s, node) == "");
+  BOOST_TEST(gcs_test::mapping_violation(m, s, node, r.vertices_mapped_apart == 0) == "");
   BOOST_TEST(boost::degree(node[a], s) == 0u);
   BOOST_TEST(s[node[a]].vertices.size() == 1u);
   BOOST_TEST(CGAL::squared_distance(s[node[b]].point, m.point(b)) < 1e-20);

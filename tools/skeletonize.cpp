@@ -70,7 +70,8 @@ const char* const usage_text =
   "usage: skeletonize INPUT [-o PREFIX] [--method gcs|mcf] [--json] [--evaluate]\n"
   "                   [--ground-truth FILE] [--quiet] [--seed N]\n"
   "                   [--initial-seeds N] [--reduction-ratio R] [--eccentricity-weight W]\n"
-  "                   [--max-iterations N] [--node-spacing S] [--threads N]\n"
+  "                   [--max-iterations N] [--node-spacing S] [--connected-clusters]\n"
+  "                   [--threads N]\n"
   "\n"
   "Extracts the curve skeleton of the mesh INPUT (.off, .obj, .ply, .stl) and writes:\n"
   "  PREFIX.skeleton.obj   'v x y z' per node, 'l i j' per edge (1-based)\n"
@@ -99,6 +100,9 @@ const char* const usage_text =
   "  --max-iterations N        outer iterations at most (default 100)\n"
   "  --node-spacing S          refined nodes every S local radii along tubes, >= 0; 0: the\n"
   "                            converged graph, about one node per part (default 1)\n"
+  "  --connected-clusters      every node's vertices stay one connected patch of the surface;\n"
+  "                            by default a vertex that sees no node of its patch is mapped to\n"
+  "                            the nearest node it sees, apart from that node's patch\n"
   "  --threads N               at most N threads (default: all; 1: sequential); the result\n"
   "                            is the same whatever N\n"
   "  -h, --help                this text\n"
@@ -119,6 +123,7 @@ struct Options
   double initial_seeds = 200, reduction_ratio = 0.7, eccentricity_weight = 1;
   unsigned max_iterations = 100;
   double node_spacing = 1;
+  bool connected_clusters = false;
   unsigned threads = 0;  // 0: as many as TBB likes
   std::vector<std::string> gcs_only_given;  // the gcs-only options on the command line
 };
@@ -176,6 +181,7 @@ Options parse(int argc, char** argv)
     else if(a == "--eccentricity-weight") { gcs_only(); o.eccentricity_weight = parse_number(a, value()); }
     else if(a == "--max-iterations") { gcs_only(); o.max_iterations = parse_count(a, value()); }
     else if(a == "--node-spacing") { gcs_only(); o.node_spacing = parse_number(a, value()); }
+    else if(a == "--connected-clusters") { gcs_only(); o.connected_clusters = true; }
     else if(a == "--threads")
     {
       gcs_only();
@@ -278,6 +284,7 @@ struct Run
   bool converged = false, topology_verified = false, nodes_inside = false;
   bool has_gcs_counts = false;  // repairs and retries exist (gcs only)
   unsigned repairs = 0, retries = 0;
+  std::size_t vertices_remapped = 0, nodes_added_on_edges = 0, vertices_mapped_apart = 0;
   gcs::Time_breakdown time;  // gcs only
   std::vector<gcs::Component_topology> components;
   std::string message;
@@ -326,6 +333,7 @@ Run run_gcs(Mesh& mesh, const Options& opt)
       np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
                   np::eccentricity_weight(opt.eccentricity_weight),
                   np::maximum_number_of_iterations(opt.max_iterations), np::node_spacing(opt.node_spacing),
+                  np::connected_clusters(opt.connected_clusters),
                   np::random_seed(opt.seed).callback(std::function<bool(const gcs::Progress&)>(progress))));
   }
   catch(const gcs::Invalid_input& e)
@@ -342,6 +350,9 @@ Run run_gcs(Mesh& mesh, const Options& opt)
   run.has_gcs_counts = true;
   run.repairs = report.repairs;
   run.retries = report.retries;
+  run.vertices_remapped = report.vertices_remapped;
+  run.nodes_added_on_edges = report.nodes_added_on_edges;
+  run.vertices_mapped_apart = report.vertices_mapped_apart;
   run.time = report.time;
   run.components = report.components;
   run.message = report.message;
@@ -686,9 +697,13 @@ int main(int argc, char** argv)
       << ", \"topology_verified\": " << json_bool(run.topology_verified)
       << ", \"nodes_inside\": " << json_bool(run.nodes_inside) << ", \"unmapped_vertices\": " << unmapped;
     if(run.has_gcs_counts)
-      j << ", \"repairs\": " << run.repairs << ", \"retries\": " << run.retries << ", \"seed\": " << opt.seed;
+      j << ", \"repairs\": " << run.repairs << ", \"retries\": " << run.retries << ", \"seed\": " << opt.seed
+        << ", \"vertices_remapped\": " << run.vertices_remapped
+        << ", \"nodes_added_on_edges\": " << run.nodes_added_on_edges
+        << ", \"vertices_mapped_apart\": " << run.vertices_mapped_apart;
     else
-      j << ", \"repairs\": null, \"retries\": null, \"seed\": null";
+      j << ", \"repairs\": null, \"retries\": null, \"seed\": null, \"vertices_remapped\": null"
+        << ", \"nodes_added_on_edges\": null, \"vertices_mapped_apart\": null";
     j << ", \"component_genus\": [";
     for(std::size_t c = 0; c < run.components.size(); ++c)
       j << (c ? ", " : "") << run.components[c].genus;

@@ -59,7 +59,9 @@ iterations stalled in every attempt, it is kept if it has the input's
 topology (per component, one piece with genus-many cycles). Last, a vertex
 that does not see its piece's node (the segment between them leaves the
 shape) moves to a neighbouring cluster whose node it sees, where that keeps
-the clusters connected (in the output map only: without a refinement, the
+the clusters connected; unless `connected_clusters` is set, a vertex that
+still sees no node of its patch then goes to the nearest node it sees, apart
+from that node's patch (in the output map only: without a refinement, the
 converged graph's clusters are reassigned so in `node_of()`). From then on
 the accessors below describe the refined skeleton, and the clusters are its
 pieces after that reassignment.
@@ -140,6 +142,14 @@ public:
       \cgalParamType{double, at least 0}
       \cgalParamDefault{1}
     \cgalParamNEnd
+    \cgalParamNBegin{connected_clusters}
+      \cgalParamDescription{whether every node's vertices must stay one connected patch of the surface;
+                            if `false`, a vertex that sees no node of its patch is mapped, last, to the
+                            nearest node it sees (of the 16 nearest), apart from that node's patch, and
+                            what it leaves of its old patch may fall apart too}
+      \cgalParamType{bool}
+      \cgalParamDefault{false}
+    \cgalParamNEnd
     \cgalParamNBegin{callback}
       \cgalParamDescription{a callable `bool(const Graph_contraction_skeleton::Progress&)` called after
                             each iteration of `run()`; returning `false` stops it cleanly}
@@ -173,6 +183,7 @@ public:
       unsigned(choose_parameter(get_parameter(np, gnp::maximum_number_of_iterations_t()), 100u));
     settings_.node_spacing = double(choose_parameter(get_parameter(np, gnp::node_spacing_t()), 1.));
     settings_.random_seed = unsigned(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
+    settings_.connected_clusters = bool(choose_parameter(get_parameter(np, gnp::connected_clusters_t()), false));
     settings_.parallel = std::is_convertible<ConcurrencyTag, Parallel_tag>::value;
     verbose_ = choose_parameter(get_parameter(np, internal_np::verbose), false);
     set_callback(np, get_parameter(np, internal_np::callback));

@@ -25,9 +25,13 @@ What it guarantees, on a closed orientable component of genus g: the
 component's skeleton is connected and has cycle rank exactly g (checked, and
 repaired if the heuristic failed; the returned report says so if even that
 failed), and every node lies strictly inside the shape. Always: every vertex
-maps to exactly one node, every node's cluster is non-empty and connected on
-the surface, `skeleton[i].vertices` lists exactly the vertices mapped to `i`,
-and the same input and `random_seed` give the same skeleton.
+maps to exactly one node, every node's cluster is non-empty,
+`skeleton[i].vertices` lists exactly the vertices mapped to `i`, and the
+same input and `random_seed` give the same skeleton. With
+`connected_clusters(true)`, every cluster is connected on the surface; by
+default, a vertex that sees no node of its cluster's patch is mapped to the
+nearest node it sees, apart from that node's patch (the report's
+`vertices_mapped_apart` counts them).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
         `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it
@@ -44,7 +48,8 @@ and the same input and `random_seed` give the same skeleton.
 \param vertex_to_node receives the skeleton node of every mesh vertex
 \param np the named parameters of `Graph_contraction_skeletonization`'s constructor:
        `vertex_point_map`, `random_seed`, `initial_seed_count`, `reduction_ratio`,
-       `eccentricity_weight`, `maximum_number_of_iterations`, `node_spacing`, `callback`, `verbose`
+       `eccentricity_weight`, `maximum_number_of_iterations`, `node_spacing`, `connected_clusters`,
+       `callback`, `verbose`
 
 \returns a report of the run: convergence, topology per component, whether all nodes
          are inside, and a message when anything fell short.

@@ -22,6 +22,7 @@ struct reduction_ratio_t {};
 struct eccentricity_weight_t {};
 struct maximum_number_of_iterations_t {};
 struct node_spacing_t {};
+struct connected_clusters_t {};
 
 } // namespace internal_np
 
@@ -78,6 +79,17 @@ template <typename T>
 CGAL::Named_function_parameters<T, internal_np::node_spacing_t> node_spacing(const T& t)
 {
   return CGAL::Named_function_parameters<T, internal_np::node_spacing_t>(t);
+}
+
+/// \ingroup PkgGraphContractionSkeletonNamedParameters
+/// Whether every node's vertices must stay one connected patch of the surface (default `false`).
+/// By default, a vertex of a closed component that sees no node of its own patch (the segment to it
+/// leaves the shape) is mapped, last, to the nearest node it sees, apart from that node's patch; with
+/// `true` it keeps the node of its patch.
+template <typename T>
+CGAL::Named_function_parameters<T, internal_np::connected_clusters_t> connected_clusters(const T& t)
+{
+  return CGAL::Named_function_parameters<T, internal_np::connected_clusters_t>(t);
 }
 
 /// \ingroup PkgGraphContractionSkeletonNamedParameters

@@ -62,6 +62,11 @@ struct Settings
   double node_spacing = 1.0;
   /// Seed of the random choices (ties in greedy seed selection, random fill).
   unsigned random_seed = 0;
+  /// Whether every node's cluster must stay a connected patch of the
+  /// surface. If not (the default), a vertex that sees no node of a
+  /// neighbouring cluster, nor a node placed on an edge for it, is mapped
+  /// to the nearest node it sees, apart from that node's patch.
+  bool connected_clusters = false;
   /// Run the parallel parts on TBB's threads (set from the concurrency tag).
   /// The result is the same either way, whatever the number of threads.
   bool parallel = false;
@@ -126,6 +131,8 @@ struct Skeletonization_report
   std::size_t nodes_relocated = 0;   ///< centroids outside the shape moved inside
   std::size_t vertices_remapped = 0; ///< vertices moved to a neighbouring cluster whose node they see
   std::size_t nodes_added_on_edges = 0; ///< nodes splitting an edge, for vertices that saw no node but saw the edge
+  std::size_t vertices_mapped_apart = 0; ///< vertices mapped to the nearest node they see, apart from its cluster's
+                                         ///< patch (none with `connected_clusters(true)`)
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
   Time_breakdown time;               ///< of everything since construction
@@ -292,9 +299,10 @@ public:
         report.nodes_relocated += reliable_.nodes_relocated;
         report.vertices_remapped = reliable_.vertices_remapped;
         report.nodes_added_on_edges = reliable_.nodes_added_on_edges;
+        report.vertices_mapped_apart = reliable_.vertices_mapped_apart;
       }
       else
-        report.vertices_remapped = map_converged_graph_to_visible_nodes();
+        map_converged_graph_to_visible_nodes(report);
     }
     {
       Scoped_stopwatch watch(time_.topology_certificate);
@@ -394,6 +402,7 @@ public:
     std::size_t nodes_relocated = 0;       ///< nodes that had to be moved inside
     std::size_t vertices_remapped = 0;     ///< by the visible mapping
     std::size_t nodes_added_on_edges = 0;  ///< for vertices that saw no node
+    std::size_t vertices_mapped_apart = 0; ///< to the nearest node they see, unless clusters stay connected
   };
 
   /// The slicing made reliable, in three steps that read only the surface,
@@ -406,7 +415,9 @@ public:
   ///    (visible_mapping.h);
   ///  - vertices that still see no node get nodes on their node's edges,
   ///    where they see them (edge_nodes_for_blind_vertices.h); then the
-  ///    blind vertices next to the new nodes' clusters may join them.
+  ///    blind vertices next to the new nodes' clusters may join them;
+  ///  - unless clusters must stay connected, the vertices still blind go
+  ///    to the nearest node they see (visible_mapping.h).
   Reliable_slicing make_reliable(const Refined_skeleton& slicing) const
   {
     Reliable_slicing out;
@@ -442,6 +453,9 @@ public:
       map_vertices_to_visible_nodes(surface_, closed_vertex, r.xyz, depth, settings_.parallel, r.vertex_node, &known,
                                     &still_blind);
     }
+    if(!settings_.connected_clusters)
+      out.vertices_mapped_apart = map_blind_vertices_to_nearest_seen_nodes(
+        surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
     return out;
   }
 
@@ -459,16 +473,22 @@ public:
   /// Without a refined skeleton, the map of the graph that is output (the
   /// clusters) made reliable in a copy, `converged_map_`: a vertex that does
   /// not see its cluster's node goes to a neighbouring cluster whose node it
-  /// sees, clusters staying connected (visible_mapping.h). Returns the number
-  /// of vertices reassigned.
-  std::size_t map_converged_graph_to_visible_nodes()
+  /// sees, clusters staying connected (visible_mapping.h); unless they must
+  /// stay connected, the vertices still blind then go to the nearest node
+  /// they see. Sets the report's counts of both.
+  void map_converged_graph_to_visible_nodes(Skeletonization_report& report)
   {
     const std::vector<char>& closed = closed_vertices();
     std::vector<double> points(3 * G_.number_of_nodes());
     for(Index a = 0; a < G_.number_of_nodes(); ++a)
       for(int j = 0; j < 3; ++j) points[3 * std::size_t(a) + j] = node_point(a)[j];
     converged_map_ = clustering_.labels();
-    return map_vertices_to_visible_nodes(surface_, closed, points, depth(), settings_.parallel, converged_map_);
+    std::vector<char> still_blind;
+    report.vertices_remapped = map_vertices_to_visible_nodes(surface_, closed, points, depth(), settings_.parallel,
+                                                             converged_map_, nullptr, &still_blind);
+    if(!settings_.connected_clusters)
+      report.vertices_mapped_apart = map_blind_vertices_to_nearest_seen_nodes(
+        surface_, points, depth(), settings_.parallel, topo_.component, converged_map_, still_blind);
   }
 
   /// Whether the slicing may be output: with a positive node spacing, once

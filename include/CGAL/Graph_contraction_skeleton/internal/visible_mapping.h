@@ -285,6 +285,76 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
   return moved;
 }
 
+/// The last resort of a reliable map, where clusters need not stay
+/// connected: every vertex `v` with `blind[v]` (of a closed component; it
+/// does not see its node `label[v]`) goes to the nearest node it sees among
+/// the `candidates` nodes nearest to it that are strictly inside and whose
+/// clusters lie in v's component (`component`, per vertex), if any; it then
+/// lies apart from the patch of that node's cluster, and what it leaves of
+/// its old cluster may fall apart too. So a cluster is one connected patch
+/// except for vertices that see its node. Vertices leave a cluster in vertex
+/// order while others remain: none is emptied. Only the visibility tests run
+/// in parallel (when asked), so the result does not depend on `parallel`.
+/// Returns the number of vertices moved; `blind` is updated.
+inline std::size_t map_blind_vertices_to_nearest_seen_nodes(const Surface_graph& g, const std::vector<double>& points,
+                                                           const Interior_depth& depth, bool parallel,
+                                                           const std::vector<Index>& component,
+                                                           std::vector<Index>& label, std::vector<char>& blind,
+                                                           std::size_t candidates = 16)
+{
+  const std::size_t nn = points.size() / 3, n = g.number_of_vertices();
+  if(nn == 0 || depth.empty() || blind.size() != n) return 0;
+  std::vector<Index> pending;
+  for(Index v = 0; v < n; ++v)
+    if(blind[v]) pending.push_back(v);
+  if(pending.empty()) return 0;
+  const Node_visibility nodes = tested_nodes(n, points, depth, parallel);
+  std::vector<Index> node_component(nn, no_index);
+  std::vector<std::size_t> size(nn, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    node_component[label[v]] = component[v];
+    ++size[label[v]];
+  }
+  // Per pending vertex, the nearest node it sees: what it sees does not
+  // change as others move.
+  std::vector<Index> target(pending.size(), no_index);
+  parallel_for(pending.size(), parallel, 16, [&](std::size_t i) {
+    const Index v = pending[i];
+    const double* p = g.point(v);
+    std::vector<std::pair<double, Index> > near;
+    for(Index a = 0; a < nn; ++a)
+    {
+      if(a == label[v] || !nodes.inside[a] || node_component[a] != component[v]) continue;
+      const double* x = &points[3 * std::size_t(a)];
+      near.emplace_back((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]), a);
+    }
+    const std::size_t k = std::min(candidates, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());
+    for(std::size_t j = 0; j < k; ++j)
+    {
+      const Index a = near[j].second;
+      if(depth.sees(&points[3 * std::size_t(a)], v, p, nodes.clear[a]))
+      {
+        target[i] = a;
+        break;
+      }
+    }
+  });
+  std::size_t moved = 0;
+  for(std::size_t i = 0; i < pending.size(); ++i)
+  {
+    const Index v = pending[i], a = target[i];
+    if(a == no_index || size[label[v]] <= 1) continue;
+    --size[label[v]];
+    ++size[a];
+    label[v] = a;
+    blind[v] = 0;
+    ++moved;
+  }
+  return moved;
+}
+
 } // namespace internal
 } // namespace Graph_contraction_skeleton
 } // namespace CGAL
