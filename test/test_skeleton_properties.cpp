@@ -826,24 +826,23 @@ BOOST_AUTO_TEST_CASE(eights_vertices_see_their_nodes)
 }
 
 // By default (connected_clusters(false)), the vertices that still see no
-// node of their patch go, last, to the nearest node they see: only the map
-// changes, not the skeleton. Measured (own node visible, clusters kept
-// connected -> by default): armadillo 96.2% -> 99.51%, triceratops 97.6% ->
-// 99.61%, homer 95.1% -> 99.11%; every vertex that one of its 16 nearest
-// nodes sees (the evaluation's "any node") then sees its own. The bounds
-// are a little under the measured values.
+// node of their patch go, last, to the nearest node they see: on these
+// meshes, where no branch is added (below), only the map changes, not the
+// skeleton. Measured (own node visible, clusters kept connected -> by
+// default): triceratops 97.6% -> 99.61%, homer 95.1% -> 99.11%; every
+// vertex that one of its 16 nearest nodes sees (the evaluation's "any
+// node") then sees its own. The bounds are a little under the measured
+// values.
 BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
 {
-  for(auto m : {std::make_pair("armadillo.off", 0.994), std::make_pair("triceratops.off", 0.995),
-                std::make_pair("homer.off", 0.99)})
+  for(auto m : {std::make_pair("triceratops.off", 0.995), std::make_pair("homer.off", 0.99)})
   {
-    Mesh mesh = read_cgal_mesh(m.first);
-    const Result connected = check_closed_shape(m.first, mesh, 0, true);
-    Mesh copy = mesh;
-    const Result r = check_closed_shape(m.first, copy, 0);
+    Mesh mesh = read_cgal_mesh(m.first), copy = mesh;
+    const Result connected = check_closed_shape(m.first, mesh, 0, true), r = check_closed_shape(m.first, copy, 0);
     BOOST_TEST_CONTEXT(m.first)
     {
       BOOST_TEST(r.report.vertices_mapped_apart > 0u);
+      BOOST_TEST(r.report.branches_added == 0u);
       // The same skeleton, node by node.
       BOOST_TEST_REQUIRE(boost::num_vertices(r.skeleton) == boost::num_vertices(connected.skeleton));
       for(auto n : CGAL::make_range(vertices(r.skeleton))) BOOST_TEST(r.skeleton[n].point == connected.skeleton[n].point);
@@ -859,6 +858,54 @@ BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
       BOOST_TEST(after.reliability_own_node >= m.second);
       BOOST_TEST(after.reliability_own_node > before.reliability_own_node);
       BOOST_TEST(after.reliability_own_node >= after.reliability_any_node - 1e-3);
+    }
+  }
+}
+
+// By default, a large patch of vertices that see no node at all (a part of
+// the shape the skeleton passes by) gets a leaf of its own, at the centre
+// of the largest ball inside that touches the patch, joined to the nearest
+// point of the skeleton it sees through the inside. Measured (own node
+// visible, clusters kept connected -> mapped apart only -> with branches):
+// hand 89.1% -> 97.6% -> 99.49% (one branch), armadillo 96.2% -> 99.51% ->
+// 99.89% (five). The bounds are a little under the measured values.
+BOOST_AUTO_TEST_CASE(patches_that_no_node_sees_get_a_branch)
+{
+  for(auto m : {std::make_pair("hand.off", 0.99), std::make_pair("armadillo.off", 0.998)})
+  {
+    Mesh mesh = read_cgal_mesh(m.first), copy = mesh;
+    const Result connected = check_closed_shape(m.first, mesh, 0, true), r = check_closed_shape(m.first, copy, 0);
+    BOOST_TEST_CONTEXT(m.first)
+    {
+      BOOST_TEST(connected.report.branches_added == 0u);
+      BOOST_TEST(r.report.branches_added > 0u);
+      // The connected skeleton's nodes stay where they were; the new ones
+      // come after them: a leaf per branch, and a node where a branch meets
+      // an edge. The new leaves' edges stay inside; every node is inside and
+      // the cycle rank is the genus (check_closed_shape).
+      const std::size_t before = boost::num_vertices(connected.skeleton);
+      BOOST_TEST_REQUIRE(boost::num_vertices(r.skeleton) >= before + r.report.branches_added);
+      BOOST_TEST(boost::num_vertices(r.skeleton) <= before + 2 * r.report.branches_added);
+      for(std::size_t n = 0; n < before; ++n) BOOST_TEST(r.skeleton[n].point == connected.skeleton[n].point);
+      Skeleton leaves;
+      std::size_t new_leaves = 0;
+      for(std::size_t n = before; n < boost::num_vertices(r.skeleton); ++n)
+      {
+        if(boost::out_degree(n, r.skeleton) != 1) continue;
+        ++new_leaves;
+        const auto other = *boost::adjacent_vertices(n, r.skeleton).first;
+        const auto a = boost::add_vertex(leaves), b = boost::add_vertex(leaves);
+        leaves[a].point = r.skeleton[n].point;
+        leaves[b].point = r.skeleton[other].point;
+        boost::add_edge(a, b, leaves);
+      }
+      // (A later branch may start from an earlier one's leaf.)
+      BOOST_TEST(new_leaves >= 1u);
+      BOOST_TEST(new_leaves <= r.report.branches_added);
+      BOOST_TEST(gcs_test::edges_leaving(mesh, leaves) == 0u);
+      const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(copy, r.skeleton);
+      BOOST_TEST(e.reliability_own_node >= m.second);
+      BOOST_TEST(e.reliability_own_node >= e.reliability_any_node - 1e-3);
     }
   }
 }

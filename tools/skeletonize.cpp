@@ -284,7 +284,7 @@ struct Run
   bool converged = false, topology_verified = false, nodes_inside = false;
   bool has_gcs_counts = false;  // repairs and retries exist (gcs only)
   unsigned repairs = 0, retries = 0;
-  std::size_t vertices_remapped = 0, nodes_added_on_edges = 0, vertices_mapped_apart = 0;
+  std::size_t vertices_remapped = 0, nodes_added_on_edges = 0, vertices_mapped_apart = 0, branches_added = 0;
   gcs::Time_breakdown time;  // gcs only
   std::vector<gcs::Component_topology> components;
   std::string message;
@@ -353,6 +353,7 @@ Run run_gcs(Mesh& mesh, const Options& opt)
   run.vertices_remapped = report.vertices_remapped;
   run.nodes_added_on_edges = report.nodes_added_on_edges;
   run.vertices_mapped_apart = report.vertices_mapped_apart;
+  run.branches_added = report.branches_added;
   run.time = report.time;
   run.components = report.components;
   run.message = report.message;
@@ -700,10 +701,11 @@ int main(int argc, char** argv)
       j << ", \"repairs\": " << run.repairs << ", \"retries\": " << run.retries << ", \"seed\": " << opt.seed
         << ", \"vertices_remapped\": " << run.vertices_remapped
         << ", \"nodes_added_on_edges\": " << run.nodes_added_on_edges
-        << ", \"vertices_mapped_apart\": " << run.vertices_mapped_apart;
+        << ", \"vertices_mapped_apart\": " << run.vertices_mapped_apart
+        << ", \"branches_added\": " << run.branches_added;
     else
       j << ", \"repairs\": null, \"retries\": null, \"seed\": null, \"vertices_remapped\": null"
-        << ", \"nodes_added_on_edges\": null, \"vertices_mapped_apart\": null";
+        << ", \"nodes_added_on_edges\": null, \"vertices_mapped_apart\": null, \"branches_added\": null";
     j << ", \"component_genus\": [";
     for(std::size_t c = 0; c < run.components.size(); ++c)
       j << (c ? ", " : "") << run.components[c].genus;

@@ -61,8 +61,9 @@ that does not see its piece's node (the segment between them leaves the
 shape) moves to a neighbouring cluster whose node it sees, where that keeps
 the clusters connected; unless `connected_clusters` is set, a vertex that
 still sees no node of its patch then goes to the nearest node it sees, apart
-from that node's patch (in the output map only: without a refinement, the
-converged graph's clusters are reassigned so in `node_of()`). From then on
+from that node's patch, and a large patch of vertices that see no node gets a
+leaf of its own on the refined skeleton (in the output map only: without a
+refinement, the converged graph's clusters are reassigned so in `node_of()`). From then on
 the accessors below describe the refined skeleton, and the clusters are its
 pieces after that reassignment.
 
@@ -146,7 +147,8 @@ public:
       \cgalParamDescription{whether every node's vertices must stay one connected patch of the surface;
                             if `false`, a vertex that sees no node of its patch is mapped, last, to the
                             nearest node it sees (of the 16 nearest), apart from that node's patch, and
-                            what it leaves of its old patch may fall apart too}
+                            what it leaves of its old patch may fall apart too; and a large patch of
+                            vertices that see no node gets a branch, a leaf of the refined skeleton}
       \cgalParamType{bool}
       \cgalParamDefault{false}
     \cgalParamNEnd

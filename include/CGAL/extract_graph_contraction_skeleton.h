@@ -31,7 +31,8 @@ same input and `random_seed` give the same skeleton. With
 `connected_clusters(true)`, every cluster is connected on the surface; by
 default, a vertex that sees no node of its cluster's patch is mapped to the
 nearest node it sees, apart from that node's patch (the report's
-`vertices_mapped_apart` counts them).
+`vertices_mapped_apart` counts them), and a large patch of vertices that see
+no node gets a leaf of its own (`branches_added`).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
         `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it

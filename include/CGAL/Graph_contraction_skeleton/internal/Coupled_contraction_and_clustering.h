@@ -10,6 +10,7 @@
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_COUPLED_CONTRACTION_AND_CLUSTERING_H
 
 #include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
+#include <CGAL/Graph_contraction_skeleton/internal/branches_for_blind_patches.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Level_set_slicing.h>
 #include <CGAL/Graph_contraction_skeleton/internal/edge_nodes_for_blind_vertices.h>
 #include <CGAL/Graph_contraction_skeleton/internal/visible_mapping.h>
@@ -133,6 +134,8 @@ struct Skeletonization_report
   std::size_t nodes_added_on_edges = 0; ///< nodes splitting an edge, for vertices that saw no node but saw the edge
   std::size_t vertices_mapped_apart = 0; ///< vertices mapped to the nearest node they see, apart from its cluster's
                                          ///< patch (none with `connected_clusters(true)`)
+  std::size_t branches_added = 0;        ///< leaves added for parts of the shape that saw no node (none with
+                                         ///< `connected_clusters(true)`)
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
   Time_breakdown time;               ///< of everything since construction
@@ -300,6 +303,7 @@ public:
         report.vertices_remapped = reliable_.vertices_remapped;
         report.nodes_added_on_edges = reliable_.nodes_added_on_edges;
         report.vertices_mapped_apart = reliable_.vertices_mapped_apart;
+        report.branches_added = reliable_.branches_added;
       }
       else
         map_converged_graph_to_visible_nodes(report);
@@ -403,6 +407,7 @@ public:
     std::size_t vertices_remapped = 0;     ///< by the visible mapping
     std::size_t nodes_added_on_edges = 0;  ///< for vertices that saw no node
     std::size_t vertices_mapped_apart = 0; ///< to the nearest node they see, unless clusters stay connected
+    std::size_t branches_added = 0;        ///< leaves for patches that saw no node, unless clusters stay connected
   };
 
   /// The slicing made reliable, in three steps that read only the surface,
@@ -417,7 +422,10 @@ public:
   ///    where they see them (edge_nodes_for_blind_vertices.h); then the
   ///    blind vertices next to the new nodes' clusters may join them;
   ///  - unless clusters must stay connected, the vertices still blind go
-  ///    to the nearest node they see (visible_mapping.h).
+  ///    to the nearest node they see (visible_mapping.h), then every large
+  ///    patch of vertices that still see none gets a branch of its own
+  ///    (branches_for_blind_patches.h), and the blind vertices go to the
+  ///    nearest node they see again.
   Reliable_slicing make_reliable(const Refined_skeleton& slicing) const
   {
     Reliable_slicing out;
@@ -454,8 +462,15 @@ public:
                                     &still_blind);
     }
     if(!settings_.connected_clusters)
+    {
       out.vertices_mapped_apart = map_blind_vertices_to_nearest_seen_nodes(
         surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
+      out.branches_added = add_branches_for_blind_patches(surface_, topo_.triangle_flipped, depth, settings_.parallel,
+                                                          topo_.component, r, still_blind);
+      if(out.branches_added > 0)
+        out.vertices_mapped_apart += map_blind_vertices_to_nearest_seen_nodes(
+          surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
+    }
     return out;
   }
 

@@ -83,6 +83,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/medial_edge_subdivision.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
+#include <CGAL/Graph_contraction_skeleton/internal/shrinking_ball.h>
 #include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
 
 #include <algorithm>
@@ -530,46 +531,10 @@ private:
   /// centre, until that point is on its boundary).
   double inscribed_ball_radius(Index v, double r) const
   {
-    double n[3] = {0, 0, 0};
-    for(Index i = g_.triangle_begin[v]; i < g_.triangle_begin[v + 1]; ++i)
-    {
-      const Index t = g_.vertex_triangles[i];
-      const auto& f = g_.triangles[t];
-      const double *p = g_.point(f[0]), *q = g_.point(f[1]), *s = g_.point(f[2]);
-      double u[3], w[3];
-      for(int m = 0; m < 3; ++m) { u[m] = q[m] - p[m]; w[m] = s[m] - p[m]; }
-      const double sign = !topo_.triangle_flipped.empty() && topo_.triangle_flipped[t] ? 1. : -1.;  // inwards
-      n[0] += sign * (u[1] * w[2] - u[2] * w[1]);
-      n[1] += sign * (u[2] * w[0] - u[0] * w[2]);
-      n[2] += sign * (u[0] * w[1] - u[1] * w[0]);
-    }
-    const double len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
-    if(!(len > 0)) return r;
-    for(double& x : n) x /= len;
-    const double* p = g_.point(v);
-    Index hint = no_index;
-    for(int round = 0; round < 16; ++round)
-    {
-      double c[3], q[3];
-      for(int m = 0; m < 3; ++m) c[m] = p[m] + r * n[m];
-      probe_.closest(c, q, hint);
-      if(length_between(c, q) >= (1 - 1e-3) * r) break;
-      // On a triangle around v, the closest point is nearer than v only
-      // because the triangles are flat where the ball is round (shrinking
-      // would halve r forever); on one a ring further, because noise tilts
-      // v's normal (elephant under 2% noise: a foot's end node moved by 2%
-      // of the diagonal). Neither is an obstacle.
-      bool near_v = false;
-      for(Index u : g_.triangles[hint]) near_v = near_v || u == v || g_.are_adjacent(u, v);
-      if(near_v) break;
-      double pq2 = 0, along = 0;
-      for(int m = 0; m < 3; ++m) { pq2 += (q[m] - p[m]) * (q[m] - p[m]); along += (q[m] - p[m]) * n[m]; }
-      if(!(along > 0)) break;
-      const double shrunk = pq2 / (2 * along);
-      if(!(shrunk < r)) break;
-      r = shrunk;
-    }
-    return r;
+    double n[3];
+    if(!inward_normal(g_, topo_.triangle_flipped, v, n)) return r;
+    return shrinking_ball(g_, v, n, r, [this](const double* c, double* q, Index& hint) { probe_.closest(c, q, hint); },
+                          16);
   }
 
   /// The mean local radius of every piece's vertices.

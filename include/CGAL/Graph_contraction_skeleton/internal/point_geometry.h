@@ -19,6 +19,12 @@ inline double length_between(const double* p, const double* q)
   return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
 }
 
+/// The point at parameter t of the segment from a to b: a + t (b - a).
+inline void along_segment(const double* a, const double* b, double t, double* p)
+{
+  for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+}
+
 /// The distance from x to the segment from a to b.
 inline double distance_to_segment(const double* x, const double* a, const double* b)
 {

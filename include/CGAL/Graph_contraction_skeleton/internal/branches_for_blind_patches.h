@@ -1,0 +1,237 @@
+// Copyright (c) 2026 The Graph_contraction_skeleton authors.
+// SPDX-License-Identifier: LGPL-3.0-or-later
+//
+// The last step of a reliable map where clusters need not stay connected:
+// a branch for every part of the shape that no node sees.
+//
+// A protrusion shorter than the slicing's bands (a bunny's forepaw, a tail,
+// a thumb's tip on a coarse hand) is a bump on its band's piece, and the
+// skeleton passes it by: its vertices see no node and no point of any edge
+// (the paper's own Fig. 10 loses the bunny's forelegs). Such a patch of
+// blind vertices gets a node of its own, at the centre of the largest ball
+// inside the shape that touches the patch's most central vertex (the
+// protrusion's medial point), joined by an edge to the nearest point of the
+// skeleton it sees through the inside. The new node is a leaf: the
+// skeleton's topology stays as it was.
+
+#ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BRANCHES_FOR_BLIND_PATCHES_H
+#define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BRANCHES_FOR_BLIND_PATCHES_H
+
+#include <CGAL/Graph_contraction_skeleton/internal/Eccentricity.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
+#include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
+#include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
+#include <CGAL/Graph_contraction_skeleton/internal/shrinking_ball.h>
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Graph_contraction_skeleton {
+namespace internal {
+
+/// Adds a leaf node for every connected patch of vertices `v` with
+/// `blind[v]` (of closed components; they see no node) of at least
+/// `min_vertices` vertices whose area (`g.weight`) is at least that of a
+/// disc of the ball's radius: the centre of the largest ball inside touching
+/// the patch's most central vertex (the last one a breadth-first search from
+/// the patch's rim reaches; shrinking_ball.h), if it is strictly inside and
+/// sees at least `min_vertices` of the patch. Its edge goes to the nearest
+/// point of the skeleton of the same component (`component`, per vertex)
+/// that it sees through the inside, among the 32 nearest of the nodes and
+/// the 15 points inside every edge; a point inside an edge becomes a node
+/// that splits it, and takes the vertices of the edge's two clusters that
+/// are nearer to it than to their own node and see it (a point that would
+/// take none is passed over). The patch's vertices that see the new leaf
+/// take it as their node. No cluster is emptied. `triangle_flipped`: per
+/// triangle, as in Input_topology. Patches are taken in the order of their
+/// first vertex; only the visibility tests run in parallel, so the result
+/// does not depend on `parallel`. Returns the number of leaves added;
+/// `blind` is updated.
+inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const std::vector<char>& triangle_flipped,
+                                                  const Interior_depth& depth, bool parallel,
+                                                  const std::vector<Index>& component, Refined_skeleton& r,
+                                                  std::vector<char>& blind, std::size_t min_vertices = 10)
+{
+  const std::size_t n = g.number_of_vertices();
+  if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
+  std::vector<Index>& label = r.vertex_node;
+  std::vector<Index> seeds;
+  for(Index v = 0; v < n; ++v)
+    if(blind[v]) seeds.push_back(v);
+  if(seeds.size() < min_vertices) return 0;
+  std::vector<char> visited(n, 0);
+  std::vector<Index> order, start;
+  connected_parts(g, seeds, [&](Index v) { return blind[v] != 0; }, visited, order, start);
+
+  const std::size_t nn0 = r.number_of_nodes();
+  std::vector<Index> node_component(nn0, no_index);
+  std::vector<std::size_t> size(nn0, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    node_component[label[v]] = component[v];
+    ++size[label[v]];
+  }
+  std::vector<char> node_inside(nn0, 0);
+  parallel_for(nn0, parallel, 64, [&](std::size_t a) { node_inside[a] = depth.is_strictly_inside(r.point(Index(a))); });
+  std::vector<std::size_t> degree(nn0, 0);
+  for(const auto& e : r.edges)
+  {
+    ++degree[e[0]];
+    ++degree[e[1]];
+  }
+
+  std::vector<Index> ring(n, no_index);  // per patch vertex, its breadth-first rank from the rim
+  std::vector<char> sees;
+  std::size_t added = 0;
+  for(std::size_t k = 0; k + 1 < start.size(); ++k)
+  {
+    const Index* patch = &order[start[k]];
+    const std::size_t count = start[k + 1] - start[k];
+    if(count < min_vertices) continue;
+    double area = 0;
+    for(std::size_t i = 0; i < count; ++i) area += g.weight[patch[i]];
+    // The most central vertex: the last one a breadth-first search from
+    // the rim (patch vertices with a neighbour outside the patch) reaches.
+    std::vector<Index> queue;
+    for(std::size_t i = 0; i < count; ++i)
+    {
+      const Index v = patch[i];
+      bool rim = false;
+      for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v) && !rim; ++q) rim = !blind[*q];
+      ring[v] = rim ? 0 : no_index;
+      if(rim) queue.push_back(v);
+    }
+    if(queue.empty()) queue.push_back(patch[0]);  // a whole component is blind
+    for(std::size_t h = 0; h < queue.size(); ++h)
+      for(const Index* q = g.neighbours_begin(queue[h]); q != g.neighbours_end(queue[h]); ++q)
+        if(blind[*q] && ring[*q] == no_index)
+        {
+          ring[*q] = ring[queue[h]] + 1;
+          queue.push_back(*q);
+        }
+    const Index centre_vertex = queue.back();
+    for(std::size_t i = 0; i < count; ++i) ring[patch[i]] = no_index;
+    // The ball, from a radius as large as the patch.
+    double extent = 0;
+    for(std::size_t i = 0; i < count; ++i) extent = std::max(extent, length_between(g.point(patch[i]), g.point(centre_vertex)));
+    double inward[3], m[3];
+    if(!inward_normal(g, triangle_flipped, centre_vertex, inward)) continue;
+    const double radius = shrinking_ball(
+      g, centre_vertex, inward, std::max(extent, 1e-12),
+      [&depth](const double* c, double* q, Index& hint) { depth.closest_point(c, q, hint); }, 32, m);
+    if(!(radius > 0) || area < M_PI * radius * radius || !depth.is_strictly_inside(m)) continue;
+    const double clear = depth.clear_radius(m);
+    sees.assign(count, 0);
+    parallel_for(count, parallel, 64, [&](std::size_t i) { sees[i] = depth.sees(m, patch[i], g.point(patch[i]), clear); });
+    std::size_t seen = 0;
+    for(char s : sees) seen += s != 0;
+    if(seen < min_vertices) continue;
+    // The joint: the point of the component's skeleton nearest to the
+    // centre that it sees through the inside (nodes, and 15 points inside
+    // every edge).
+    constexpr int steps = 16;
+    std::vector<std::pair<double, std::pair<std::size_t, int> > > near;  // (distance, (edge, step))
+    for(std::size_t e = 0; e < r.edges.size(); ++e)
+    {
+      const Index a = r.edges[e][0], b = r.edges[e][1];
+      if(!node_inside[a] || !node_inside[b] || node_component[a] != component[centre_vertex]) continue;
+      for(int t = 0; t <= steps; ++t)
+      {
+        double x[3];
+        along_segment(r.point(a), r.point(b), double(t) / steps, x);
+        near.push_back({length_between(m, x), {e, t}});
+      }
+    }
+    for(Index a = 0; a < r.number_of_nodes(); ++a)  // isolated nodes
+      if(node_inside[a] && node_component[a] == component[centre_vertex] && degree[a] == 0)
+        near.push_back({length_between(m, r.point(a)), {std::size_t(-1), int(a)}});
+    const std::size_t tries = std::min<std::size_t>(32, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(tries), near.end());
+    Index joint = no_index;
+    for(std::size_t j = 0; j < tries && joint == no_index; ++j)
+    {
+      const std::size_t e = near[j].second.first;
+      const int t = near[j].second.second;
+      double x[3];
+      if(e == std::size_t(-1))
+      {
+        if(!depth.crosses_surface(m, r.point(Index(t)))) joint = Index(t);
+        continue;
+      }
+      const Index a = r.edges[e][0], b = r.edges[e][1];
+      along_segment(r.point(a), r.point(b), double(t) / steps, x);
+      if(depth.crosses_surface(m, x) || !depth.is_strictly_inside(x)) continue;
+      if(t == 0 || t == steps)
+      {
+        joint = t == 0 ? a : b;
+        continue;
+      }
+      // A point inside the edge becomes a node: it takes the vertices of
+      // a's and b's clusters nearer to it than to their own node that see
+      // it; without any, the edge is not split there.
+      const Index j_node = Index(r.number_of_nodes());
+      const double x_clear = depth.clear_radius(x);
+      std::vector<Index> takers;
+      for(Index v = 0; v < n; ++v)
+        if((label[v] == a || label[v] == b) && length_between(g.point(v), x) < length_between(g.point(v), r.point(label[v])))
+          takers.push_back(v);
+      std::vector<char> taker_sees(takers.size(), 0);
+      parallel_for(takers.size(), parallel, 64,
+                   [&](std::size_t i) { taker_sees[i] = depth.sees(x, takers[i], g.point(takers[i]), x_clear); });
+      std::size_t taken = 0;
+      for(std::size_t i = 0; i < takers.size(); ++i)
+      {
+        const Index v = takers[i];
+        if(!taker_sees[i] || size[label[v]] <= 1) continue;
+        --size[label[v]];
+        label[v] = j_node;
+        ++taken;
+      }
+      if(taken == 0) continue;
+      r.xyz.insert(r.xyz.end(), x, x + 3);
+      size.push_back(taken);
+      node_component.push_back(component[centre_vertex]);
+      node_inside.push_back(1);
+      degree.push_back(2);
+      r.edges[e] = {a, j_node};
+      r.edges.push_back({b, j_node});
+      joint = j_node;
+    }
+    if(joint == no_index) continue;
+    const Index c = Index(r.number_of_nodes());
+    size.push_back(0);
+    for(std::size_t i = 0; i < count; ++i)
+    {
+      const Index v = patch[i];
+      if(!sees[i] || size[label[v]] <= 1) continue;
+      --size[label[v]];
+      ++size[c];
+      label[v] = c;
+      blind[v] = 0;
+    }
+    if(size[c] == 0)
+    {
+      size.pop_back();
+      continue;
+    }
+    r.xyz.insert(r.xyz.end(), m, m + 3);
+    r.edges.push_back({joint, c});
+    node_component.push_back(component[centre_vertex]);
+    node_inside.push_back(1);
+    degree.push_back(1);
+    ++degree[joint];
+    ++added;
+  }
+  std::sort(r.edges.begin(), r.edges.end());
+  return added;
+}
+
+} // namespace internal
+} // namespace Graph_contraction_skeleton
+} // namespace CGAL
+
+#endif
