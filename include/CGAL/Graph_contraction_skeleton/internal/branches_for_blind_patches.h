@@ -70,10 +70,14 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
   const std::size_t nn0 = r.number_of_nodes();
   std::vector<Index> node_component(nn0, no_index);
   std::vector<std::size_t> size(nn0, 0);
+  // Per node, its vertices, and those that have since left it (a vertex
+  // is listed under every node it has had; label[] says which it has now).
+  std::vector<std::vector<Index> > listed(nn0);
   for(Index v = 0; v < n; ++v)
   {
     node_component[label[v]] = component[v];
     ++size[label[v]];
+    listed[label[v]].push_back(v);
   }
   std::vector<char> node_inside(nn0, 0);
   parallel_for(nn0, parallel, 64, [&](std::size_t a) { node_inside[a] = depth.is_strictly_inside(r.point(Index(a))); });
@@ -176,22 +180,31 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
       const Index j_node = Index(r.number_of_nodes());
       const double x_clear = depth.clear_radius(x);
       std::vector<Index> takers;
-      for(Index v = 0; v < n; ++v)
-        if((label[v] == a || label[v] == b) && length_between(g.point(v), x) < length_between(g.point(v), r.point(label[v])))
-          takers.push_back(v);
+      for(Index end : {a, b})
+        for(Index v : listed[end])
+          if(label[v] == end && length_between(g.point(v), x) < length_between(g.point(v), r.point(end)))
+            takers.push_back(v);
+      std::sort(takers.begin(), takers.end());
       std::vector<char> taker_sees(takers.size(), 0);
       parallel_for(takers.size(), parallel, 64,
                    [&](std::size_t i) { taker_sees[i] = depth.sees(x, takers[i], g.point(takers[i]), x_clear); });
       std::size_t taken = 0;
+      listed.emplace_back();
       for(std::size_t i = 0; i < takers.size(); ++i)
       {
         const Index v = takers[i];
         if(!taker_sees[i] || size[label[v]] <= 1) continue;
         --size[label[v]];
         label[v] = j_node;
+        blind[v] = 0;
+        listed.back().push_back(v);
         ++taken;
       }
-      if(taken == 0) continue;
+      if(taken == 0)
+      {
+        listed.pop_back();
+        continue;
+      }
       r.xyz.insert(r.xyz.end(), x, x + 3);
       size.push_back(taken);
       node_component.push_back(component[centre_vertex]);
@@ -204,6 +217,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     if(joint == no_index) continue;
     const Index c = Index(r.number_of_nodes());
     size.push_back(0);
+    listed.emplace_back();
     for(std::size_t i = 0; i < count; ++i)
     {
       const Index v = patch[i];
@@ -212,10 +226,12 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
       ++size[c];
       label[v] = c;
       blind[v] = 0;
+      listed.back().push_back(v);
     }
     if(size[c] == 0)
     {
       size.pop_back();
+      listed.pop_back();
       continue;
     }
     r.xyz.insert(r.xyz.end(), m, m + 3);
