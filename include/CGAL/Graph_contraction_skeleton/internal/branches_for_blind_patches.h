@@ -35,8 +35,10 @@ namespace internal {
 
 /// Adds a leaf node for every connected patch of vertices `v` with
 /// `blind[v]` (of closed components; they see no node) of at least
-/// `min_vertices` vertices whose area (`g.weight`) is at least that of a
-/// disc of the ball's radius: the centre of the largest ball inside touching
+/// `min_vertices` vertices whose area (`g.weight`) is at least
+/// `min_area_fraction` of their component's (so that the same parts get
+/// branches whatever the mesh's resolution) and at least that of a disc of
+/// the ball's radius: the centre of the largest ball inside touching
 /// the patch's most central vertex (the last one a breadth-first search from
 /// the patch's rim reaches; shrinking_ball.h), if it is strictly inside and
 /// sees at least `min_vertices` of the patch. Its edge goes to the nearest
@@ -54,7 +56,8 @@ namespace internal {
 inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const std::vector<char>& triangle_flipped,
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
-                                                  std::vector<char>& blind, std::size_t min_vertices = 10)
+                                                  std::vector<char>& blind, std::size_t min_vertices = 10,
+                                                  double min_area_fraction = 1e-3)
 {
   const std::size_t n = g.number_of_vertices();
   if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
@@ -73,11 +76,14 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
   // Per node, its vertices, and those that have since left it (a vertex
   // is listed under every node it has had; label[] says which it has now).
   std::vector<std::vector<Index> > listed(nn0);
+  std::vector<double> component_area;
   for(Index v = 0; v < n; ++v)
   {
     node_component[label[v]] = component[v];
     ++size[label[v]];
     listed[label[v]].push_back(v);
+    if(component[v] >= component_area.size()) component_area.resize(component[v] + 1, 0.);
+    component_area[component[v]] += g.weight[v];
   }
   std::vector<char> node_inside(nn0, 0);
   parallel_for(nn0, parallel, 64, [&](std::size_t a) { node_inside[a] = depth.is_strictly_inside(r.point(Index(a))); });
@@ -98,6 +104,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     if(count < min_vertices) continue;
     double area = 0;
     for(std::size_t i = 0; i < count; ++i) area += g.weight[patch[i]];
+    if(area < min_area_fraction * component_area[component[patch[0]]]) continue;
     // The most central vertex: the last one a breadth-first search from
     // the rim (patch vertices with a neighbour outside the patch) reaches.
     std::vector<Index> queue;
