@@ -102,7 +102,8 @@ const char* const usage_text =
   "                            converged graph, about one node per part (default 1)\n"
   "  --connected-clusters      every node's vertices stay one connected patch of the surface;\n"
   "                            by default a vertex that sees no node of its patch is mapped to\n"
-  "                            the nearest node it sees, apart from that node's patch\n"
+  "                            the nearest node it sees, apart from that node's patch, and a\n"
+  "                            part of the shape that no node sees gets a branch (a leaf)\n"
   "  --threads N               at most N threads (default: all; 1: sequential); the result\n"
   "                            is the same whatever N\n"
   "  -h, --help                this text\n"
@@ -282,7 +283,7 @@ struct Run
   double seconds = 0;         // the skeletonization alone
   unsigned iterations = 0;
   bool converged = false, topology_verified = false, nodes_inside = false;
-  bool has_gcs_counts = false;  // repairs and retries exist (gcs only)
+  bool has_gcs_counts = false;  // the report's counts exist (gcs only)
   unsigned repairs = 0, retries = 0;
   std::size_t vertices_remapped = 0, nodes_added_on_edges = 0, vertices_mapped_apart = 0, branches_added = 0;
   gcs::Time_breakdown time;  // gcs only
