@@ -66,7 +66,8 @@ struct Settings
   /// Whether every node's cluster must stay a connected patch of the
   /// surface. If not (the default), a vertex that sees no node of a
   /// neighbouring cluster, nor a node placed on an edge for it, is mapped
-  /// to the nearest node it sees, apart from that node's patch.
+  /// to the nearest node it sees, apart from that node's patch, and a part
+  /// of the shape that no node sees gets a branch of the refined skeleton.
   bool connected_clusters = false;
   /// Run the parallel parts on TBB's threads (set from the concurrency tag).
   /// The result is the same either way, whatever the number of threads.
@@ -578,7 +579,7 @@ public:
       {
         const double t = (k + 0.5) / samples;
         double p[3];
-        for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+        along_segment(a, b, t, p);
         outside += !depth.is_strictly_inside(p);
       }
       longest = std::max(longest, length * outside / samples / (2 * radius));

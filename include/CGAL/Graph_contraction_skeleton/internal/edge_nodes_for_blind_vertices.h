@@ -18,6 +18,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 
 #include <algorithm>
 #include <array>
@@ -78,7 +79,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
     const auto& e = r.edges[s / std::size_t(slots)];
     const double t = double(s % std::size_t(slots) + 1) / double(slots + 1);
     const double *a = r.point(e[0]), *b = r.point(e[1]);
-    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
+    along_segment(a, b, t, p);
   };
   // Only the slots of edges of nodes with blind vertices are tested.
   std::vector<char> node_has_blind(nn, 0);

@@ -25,6 +25,7 @@
 
 #include <CGAL/Graph_contraction_skeleton/internal/Refined_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
+#include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 
 #include <algorithm>
@@ -80,12 +81,6 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
                                             double cut = 0.3, double ratio = 0.5, double off_axis = 0.15)
 {
   const std::size_t n = g.number_of_vertices();
-  auto distance = [](const double* p, const double* q) {
-    return std::sqrt((p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]));
-  };
-  auto along = [](const double* a, const double* b, double t, double* p) {
-    for(int j = 0; j < 3; ++j) p[j] = a[j] + t * (b[j] - a[j]);
-  };
   // The least depth along the segment from a to b at `samples` inner points
   // (-1 if one is outside), and where it is.
   auto least_depth = [&](const double* a, const double* b, int samples, double* where) {
@@ -93,7 +88,7 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
     for(int i = 1; i <= samples; ++i)
     {
       double p[3];
-      along(a, b, double(i) / double(samples + 1), p);
+      along_segment(a, b, double(i) / double(samples + 1), p);
       if(!inside(p)) return -1.;
       const double d = depth(p);
       if(d < least)
@@ -115,16 +110,16 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
     for(int i = 1; i <= samples; ++i)
     {
       double p[3];
-      along(a, b, double(i) / double(samples + 1), p);
+      along_segment(a, b, double(i) / double(samples + 1), p);
       if(inside(p)) continue;
       if(first == 0) first = i;
       last = i;
     }
     if(first == 0) return false;
     double p[3], q[3];
-    along(a, b, 0.5 * double(first + last) / double(samples + 1), p);
+    along_segment(a, b, 0.5 * double(first + last) / double(samples + 1), p);
     closest(p, q);
-    const double out = distance(p, q);
+    const double out = length_between(p, q);
     if(!(out > 0)) return false;
     const double step = std::min(0.25 * reference, 0.5 * out);
     for(int j = 0; j < 3; ++j) x[j] = q[j] + step * (q[j] - p[j]) / out;
@@ -169,9 +164,9 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
     double ab[3], am[3], l2 = 0, t = 0;
     for(int j = 0; j < 3; ++j) { ab[j] = B[j] - A[j]; am[j] = m[j] - A[j]; l2 += ab[j] * ab[j]; t += ab[j] * am[j]; }
     double foot[3];
-    along(A.data(), B.data(), l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0., foot);
-    if(!near_surface && !(distance(m, foot) > off_axis * reference)) { keep(); continue; }
-    if(!inside(m) || depth(m) < ratio * reference || (least >= 0 && distance(m, foot) > 2 * reference) ||
+    along_segment(A.data(), B.data(), l2 > 0 ? std::min(1., std::max(0., t / l2)) : 0., foot);
+    if(!near_surface && !(length_between(m, foot) > off_axis * reference)) { keep(); continue; }
+    if(!inside(m) || depth(m) < ratio * reference || (least >= 0 && length_between(m, foot) > 2 * reference) ||
        !sees(A.data(), m) || !sees(m, B.data()) || !(least_depth(A.data(), m, 5, nullptr) > least) ||
        !(least_depth(m, B.data(), 5, nullptr) > least))
     {
@@ -194,8 +189,8 @@ std::size_t split_edges_off_the_medial_axis(const Surface_graph& g, Refined_skel
     const Index c = Index(r.number_of_nodes());
     for(Index v : members)
     {
-      const double dm = distance(g.point(v), m);
-      if(dm < distance(g.point(v), A.data()) && dm < distance(g.point(v), B.data()))
+      const double dm = length_between(g.point(v), m);
+      if(dm < length_between(g.point(v), A.data()) && dm < length_between(g.point(v), B.data()))
       {
         label[v] = c;
         if(dm < nearest_distance) { nearest_distance = dm; nearest = v; }

@@ -291,9 +291,9 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
 /// the `candidates` nodes nearest to it that are strictly inside and whose
 /// clusters lie in v's component (`component`, per vertex), if any; it then
 /// lies apart from the patch of that node's cluster, and what it leaves of
-/// its old cluster may fall apart too. So a cluster is one connected patch
-/// except for vertices that see its node. Vertices leave a cluster in vertex
-/// order while others remain: none is emptied. Only the visibility tests run
+/// its old cluster may fall apart too (a fold across a cluster cuts it in
+/// two). Vertices leave a cluster in vertex order while others remain: none
+/// is emptied. Only the visibility tests run
 /// in parallel (when asked), so the result does not depend on `parallel`.
 /// Returns the number of vertices moved; `blind` is updated.
 inline std::size_t map_blind_vertices_to_nearest_seen_nodes(const Surface_graph& g, const std::vector<double>& points,
