@@ -910,6 +910,44 @@ BOOST_AUTO_TEST_CASE(patches_that_no_node_sees_get_a_branch)
   }
 }
 
+BOOST_AUTO_TEST_CASE(branches_bend_through_the_inside_where_no_straight_one_fits)
+{
+  // elephant.off's two large blind patches (an ear's back, 61 and 28
+  // vertices) see no point of the skeleton from their medial points: their
+  // branches run through the medial points of the surface's shortest path
+  // to vertices that see their node. Without them, 96.7% of the vertices
+  // see their own node; with them, 99.82%.
+  Mesh mesh = read_cgal_mesh("elephant.off"), copy = mesh;
+  const Result connected = check_closed_shape("elephant.off", mesh, 3, true),
+               r = check_closed_shape("elephant.off", copy, 3);
+  BOOST_TEST(r.report.branches_added >= 2u);
+  const std::size_t before = boost::num_vertices(connected.skeleton), after = boost::num_vertices(r.skeleton);
+  BOOST_TEST_REQUIRE(after >= before + r.report.branches_added);
+  // The edges at the new nodes stay inside; a bend is a new node of degree
+  // 2 between two other new nodes (the joint may be an old node).
+  Skeleton added;
+  std::size_t bends = 0;
+  for(std::size_t n = before; n < after; ++n)
+  {
+    std::size_t new_neighbours = 0;
+    for(auto w : CGAL::make_range(boost::adjacent_vertices(n, r.skeleton)))
+    {
+      new_neighbours += w >= before;
+      if(w >= before && w < n) continue;  // that edge is added from w's side
+      const auto a = boost::add_vertex(added), b = boost::add_vertex(added);
+      added[a].point = r.skeleton[n].point;
+      added[b].point = r.skeleton[w].point;
+      boost::add_edge(a, b, added);
+    }
+    bends += boost::out_degree(n, r.skeleton) == 2 && new_neighbours == 2;
+    BOOST_TEST(!r.skeleton[n].vertices.empty());
+  }
+  BOOST_TEST(bends >= 1u);
+  BOOST_TEST(gcs_test::edges_leaving(mesh, added) == 0u);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(copy, r.skeleton);
+  BOOST_TEST(e.reliability_own_node >= 0.998);
+}
+
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
 {
   for(const char* name : {"hand.off", "dino.off", "armadillo.off"})

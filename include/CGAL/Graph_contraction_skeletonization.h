@@ -148,7 +148,7 @@ public:
                             if `false`, a vertex that sees no node of its patch is mapped, last, to the
                             nearest node it sees (of the 16 nearest), apart from that node's patch, and
                             what it leaves of its old patch may fall apart too; and a large patch of
-                            vertices that see no node gets a branch, a leaf of the refined skeleton}
+                            vertices that see no node gets a branch of the refined skeleton, ending in a leaf}
       \cgalParamType{bool}
       \cgalParamDefault{false}
     \cgalParamNEnd

@@ -32,7 +32,7 @@ same input and `random_seed` give the same skeleton. With
 default, a vertex that sees no node of its cluster's patch is mapped to the
 nearest node it sees, apart from that node's patch (the report's
 `vertices_mapped_apart` counts them), and a large patch of vertices that see
-no node gets a leaf of its own (`branches_added`).
+no node gets a branch of its own, ending in a leaf (`branches_added`).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
         `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it

@@ -135,7 +135,7 @@ struct Skeletonization_report
   std::size_t nodes_added_on_edges = 0; ///< nodes splitting an edge, for vertices that saw no node but saw the edge
   std::size_t vertices_mapped_apart = 0; ///< vertices mapped to the nearest node they see, apart from its cluster's
                                          ///< patch (none with `connected_clusters(true)`)
-  std::size_t branches_added = 0;        ///< leaves added for parts of the shape that saw no node (none with
+  std::size_t branches_added = 0;        ///< branches, each ending in a leaf, added for parts of the shape that saw no node (none with
                                          ///< `connected_clusters(true)`)
   std::vector<Component_topology> components;
   std::string message;               ///< empty, or what went wrong and why
@@ -408,7 +408,7 @@ public:
     std::size_t vertices_remapped = 0;     ///< by the visible mapping
     std::size_t nodes_added_on_edges = 0;  ///< for vertices that saw no node
     std::size_t vertices_mapped_apart = 0; ///< to the nearest node they see, unless clusters stay connected
-    std::size_t branches_added = 0;        ///< leaves for patches that saw no node, unless clusters stay connected
+    std::size_t branches_added = 0;        ///< branches for patches that saw no node, unless clusters stay connected
   };
 
   /// The slicing made reliable, in three steps that read only the surface,

@@ -11,8 +11,11 @@
 // blind vertices gets a node of its own, at the centre of the largest ball
 // inside the shape that touches the patch's most central vertex (the
 // protrusion's medial point), joined by an edge to the nearest point of the
-// skeleton it sees through the inside. The new node is a leaf: the
-// skeleton's topology stays as it was.
+// skeleton it sees through the inside. Where it sees none (an elephant's
+// ear, a thin plate that curves away from the body), the branch bends:
+// it runs through the medial points of the vertices along the surface's
+// shortest path from the patch to a vertex that sees its node. The new
+// branch ends in a leaf: the skeleton's topology stays as it was.
 
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BRANCHES_FOR_BLIND_PATCHES_H
 #define CGAL_GRAPH_CONTRACTION_SKELETON_INTERNAL_BRANCHES_FOR_BLIND_PATCHES_H
@@ -25,7 +28,11 @@
 #include <CGAL/Graph_contraction_skeleton/internal/shrinking_ball.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <limits>
+#include <queue>
 #include <utility>
 #include <vector>
 
@@ -47,8 +54,18 @@ namespace internal {
 /// the 15 points inside every edge; a point inside an edge becomes a node
 /// that splits it, and takes the vertices of the edge's two clusters that
 /// are nearer to it than to their own node and see it (a point that would
-/// take none is passed over). The patch's vertices that see the new leaf
-/// take it as their node. No cluster is emptied. `triangle_flipped`: per
+/// take none is passed over). Without such a point, the branch follows the
+/// surface's shortest path from the centre vertex to the nearest vertex
+/// that is not blind: from the centre, the farthest medial point (the
+/// shrinking ball's centre) of the path's vertices that it sees becomes an
+/// inner node, and so on, at most `max_inner_nodes` times, until one sees a
+/// point of the skeleton as above; failing that, the last one is joined to
+/// the node that the path's end vertex sees, through the point of that line
+/// of sight nearest to the node (among nine) that it sees. Every inner node
+/// takes the path vertex it came from (the end vertex, for the point on its
+/// line of sight); the branch is not made if that would empty a cluster.
+/// The patch's vertices that see the new leaf take it as their node. No
+/// cluster is emptied. `triangle_flipped`: per
 /// triangle, as in Input_topology. Patches are taken in the order of their
 /// first vertex; only the visibility tests run in parallel, so the result
 /// does not depend on `parallel`. Returns the number of leaves added;
@@ -57,7 +74,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
                                                   std::vector<char>& blind, std::size_t min_vertices = 10,
-                                                  double min_area_fraction = 1e-3)
+                                                  double min_area_fraction = 1e-3, std::size_t max_inner_nodes = 8)
 {
   const std::size_t n = g.number_of_vertices();
   if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
@@ -93,6 +110,133 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     ++degree[e[0]];
     ++degree[e[1]];
   }
+
+  // The point of the skeleton of component `part` nearest to `from` that
+  // `from` sees through the inside, among the 32 nearest of the nodes and
+  // the 15 points inside every edge, as a node (a point inside an edge
+  // splits it); no_index if there is none.
+  auto find_joint = [&](const double* from, Index part) {
+    constexpr int steps = 16;
+    std::vector<std::pair<double, std::pair<std::size_t, int> > > near;  // (distance, (edge, step))
+    for(std::size_t e = 0; e < r.edges.size(); ++e)
+    {
+      const Index a = r.edges[e][0], b = r.edges[e][1];
+      if(!node_inside[a] || !node_inside[b] || node_component[a] != part) continue;
+      for(int t = 0; t <= steps; ++t)
+      {
+        double x[3];
+        along_segment(r.point(a), r.point(b), double(t) / steps, x);
+        near.push_back({length_between(from, x), {e, t}});
+      }
+    }
+    for(Index a = 0; a < r.number_of_nodes(); ++a)  // isolated nodes
+      if(node_inside[a] && node_component[a] == part && degree[a] == 0)
+        near.push_back({length_between(from, r.point(a)), {std::size_t(-1), int(a)}});
+    const std::size_t tries = std::min<std::size_t>(32, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(tries), near.end());
+    Index joint = no_index;
+    for(std::size_t j = 0; j < tries && joint == no_index; ++j)
+    {
+      const std::size_t e = near[j].second.first;
+      const int t = near[j].second.second;
+      double x[3];
+      if(e == std::size_t(-1))
+      {
+        if(!depth.crosses_surface(from, r.point(Index(t)))) joint = Index(t);
+        continue;
+      }
+      const Index a = r.edges[e][0], b = r.edges[e][1];
+      along_segment(r.point(a), r.point(b), double(t) / steps, x);
+      if(depth.crosses_surface(from, x) || !depth.is_strictly_inside(x)) continue;
+      if(t == 0 || t == steps)
+      {
+        joint = t == 0 ? a : b;
+        continue;
+      }
+      // A point inside the edge becomes a node: it takes the vertices of
+      // a's and b's clusters nearer to it than to their own node that see
+      // it; without any, the edge is not split there.
+      const Index j_node = Index(r.number_of_nodes());
+      const double x_clear = depth.clear_radius(x);
+      std::vector<Index> takers;
+      for(Index end : {a, b})
+        for(Index v : listed[end])
+          if(label[v] == end && length_between(g.point(v), x) < length_between(g.point(v), r.point(end)))
+            takers.push_back(v);
+      std::sort(takers.begin(), takers.end());
+      std::vector<char> taker_sees(takers.size(), 0);
+      parallel_for(takers.size(), parallel, 64,
+                   [&](std::size_t i) { taker_sees[i] = depth.sees(x, takers[i], g.point(takers[i]), x_clear); });
+      std::size_t taken = 0;
+      listed.emplace_back();
+      for(std::size_t i = 0; i < takers.size(); ++i)
+      {
+        const Index v = takers[i];
+        if(!taker_sees[i] || size[label[v]] <= 1) continue;
+        --size[label[v]];
+        label[v] = j_node;
+        blind[v] = 0;
+        listed.back().push_back(v);
+        ++taken;
+      }
+      if(taken == 0)
+      {
+        listed.pop_back();
+        continue;
+      }
+      r.xyz.insert(r.xyz.end(), x, x + 3);
+      size.push_back(taken);
+      node_component.push_back(part);
+      node_inside.push_back(1);
+      degree.push_back(2);
+      r.edges[e] = {a, j_node};
+      r.edges.push_back({b, j_node});
+      joint = j_node;
+    }
+    return joint;
+  };
+
+  // The surface's shortest path (along the edges) from vertex s to the
+  // nearest vertex that is not blind, s first; just s if there is none.
+  std::vector<double> distance(n, std::numeric_limits<double>::infinity());
+  std::vector<Index> parent(n, no_index);
+  auto shortest_path_to_seeing_vertex = [&](Index s) {
+    using Item = std::pair<double, Index>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+    std::vector<Index> touched{s};
+    distance[s] = 0;
+    queue.push({0., s});
+    Index end = no_index;
+    while(!queue.empty() && end == no_index)
+    {
+      const Item top = queue.top();
+      queue.pop();
+      const Index v = top.second;
+      if(top.first > distance[v]) continue;
+      if(!blind[v]) { end = v; break; }
+      for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
+      {
+        const double d = distance[v] + length_between(g.point(v), g.point(*q));
+        if(d < distance[*q])
+        {
+          if(distance[*q] == std::numeric_limits<double>::infinity()) touched.push_back(*q);
+          distance[*q] = d;
+          parent[*q] = v;
+          queue.push({d, *q});
+        }
+      }
+    }
+    std::vector<Index> path;
+    for(Index v = end; v != no_index && v != s; v = parent[v]) path.push_back(v);
+    path.push_back(s);
+    std::reverse(path.begin(), path.end());
+    for(Index v : touched)
+    {
+      distance[v] = std::numeric_limits<double>::infinity();
+      parent[v] = no_index;
+    }
+    return path;
+  };
 
   std::vector<Index> ring(n, no_index);  // per patch vertex, its breadth-first rank from the rim
   std::vector<char> sees;
@@ -144,84 +288,99 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     // The joint: the point of the component's skeleton nearest to the
     // centre that it sees through the inside (nodes, and 15 points inside
     // every edge).
-    constexpr int steps = 16;
-    std::vector<std::pair<double, std::pair<std::size_t, int> > > near;  // (distance, (edge, step))
-    for(std::size_t e = 0; e < r.edges.size(); ++e)
+    const Index part = component[centre_vertex];
+    Index joint = find_joint(m, part);
+    // Where no straight segment from the centre reaches the skeleton (an
+    // ear: a thin, curved plate), the branch follows the surface's
+    // shortest path from the centre vertex to the nearest vertex that sees
+    // its node, through the medial points of the path's vertices: from the
+    // centre, the farthest medial point along the path that it sees
+    // becomes a node, and so on until one sees a point of the skeleton.
+    // Each such node takes its own path vertex (which its ball touches).
+    // Failing that, the last one joins the node the path's end vertex sees,
+    // through the point of that line of sight nearest to the node that it
+    // sees (among nine), which takes the end vertex.
+    std::vector<std::pair<std::array<double, 3>, Index> > inner;  // the branch's inner nodes and their vertex, from the leaf on
+    inner.reserve(max_inner_nodes);
+    if(joint == no_index)
     {
-      const Index a = r.edges[e][0], b = r.edges[e][1];
-      if(!node_inside[a] || !node_inside[b] || node_component[a] != component[centre_vertex]) continue;
-      for(int t = 0; t <= steps; ++t)
+      const std::vector<Index> path = shortest_path_to_seeing_vertex(centre_vertex);
+      std::vector<std::array<double, 3> > medial(path.size(), {0., 0., 0.});
+      std::vector<char> usable(path.size(), 0);
+      parallel_for(path.size(), parallel, 4, [&](std::size_t i) {
+        if(i == 0) return;
+        const Index v = path[i];
+        double in[3];
+        if(!inward_normal(g, triangle_flipped, v, in)) return;
+        const double rad = shrinking_ball(
+          g, v, in, std::max(extent, 1e-12),
+          [&depth](const double* c, double* q, Index& hint) { depth.closest_point(c, q, hint); }, 32, medial[i].data());
+        usable[i] = rad > 0 && depth.is_strictly_inside(medial[i].data()) &&
+                    depth.sees(medial[i].data(), v, g.point(v), depth.clear_radius(medial[i].data()));
+      });
+      const double* from = m;
+      std::size_t at = 0;
+      while(joint == no_index && inner.size() < max_inner_nodes)
       {
-        double x[3];
-        along_segment(r.point(a), r.point(b), double(t) / steps, x);
-        near.push_back({length_between(m, x), {e, t}});
+        std::size_t next = 0;
+        for(std::size_t i = path.size(); i-- > at + 1 && next == 0;)
+          if(usable[i] && size[label[path[i]]] > 1 && !depth.crosses_surface(from, medial[i].data())) next = i;
+        if(next == 0) break;
+        inner.push_back({medial[next], path[next]});
+        at = next;
+        from = inner.back().first.data();
+        joint = find_joint(from, part);
       }
-    }
-    for(Index a = 0; a < r.number_of_nodes(); ++a)  // isolated nodes
-      if(node_inside[a] && node_component[a] == component[centre_vertex] && degree[a] == 0)
-        near.push_back({length_between(m, r.point(a)), {std::size_t(-1), int(a)}});
-    const std::size_t tries = std::min<std::size_t>(32, near.size());
-    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(tries), near.end());
-    Index joint = no_index;
-    for(std::size_t j = 0; j < tries && joint == no_index; ++j)
-    {
-      const std::size_t e = near[j].second.first;
-      const int t = near[j].second.second;
-      double x[3];
-      if(e == std::size_t(-1))
+      const Index u = path.back();
+      if(joint == no_index && !inner.empty() && inner.back().second == u)  // the end vertex goes to the last point
       {
-        if(!depth.crosses_surface(m, r.point(Index(t)))) joint = Index(t);
-        continue;
+        inner.pop_back();
+        from = inner.empty() ? m : inner.back().first.data();
       }
-      const Index a = r.edges[e][0], b = r.edges[e][1];
-      along_segment(r.point(a), r.point(b), double(t) / steps, x);
-      if(depth.crosses_surface(m, x) || !depth.is_strictly_inside(x)) continue;
-      if(t == 0 || t == steps)
+      if(joint == no_index && !blind[u] && inner.size() < max_inner_nodes && node_inside[label[u]] &&
+         size[label[u]] > 1)
       {
-        joint = t == 0 ? a : b;
-        continue;
+        const Index end_node = label[u];
+        for(int i = 9; i >= 1; --i)  // the point nearest to the node that `from` sees
+        {
+          std::array<double, 3> x;
+          along_segment(g.point(u), r.point(end_node), 0.1 * i, x.data());
+          if(!depth.is_strictly_inside(x.data()) || depth.crosses_surface(from, x.data()) ||
+             depth.crosses_surface(x.data(), r.point(end_node)) ||
+             !depth.sees(x.data(), u, g.point(u), depth.clear_radius(x.data())))
+            continue;
+          inner.push_back({x, u});
+          joint = end_node;
+          break;
+        }
       }
-      // A point inside the edge becomes a node: it takes the vertices of
-      // a's and b's clusters nearer to it than to their own node that see
-      // it; without any, the edge is not split there.
-      const Index j_node = Index(r.number_of_nodes());
-      const double x_clear = depth.clear_radius(x);
-      std::vector<Index> takers;
-      for(Index end : {a, b})
-        for(Index v : listed[end])
-          if(label[v] == end && length_between(g.point(v), x) < length_between(g.point(v), r.point(end)))
-            takers.push_back(v);
-      std::sort(takers.begin(), takers.end());
-      std::vector<char> taker_sees(takers.size(), 0);
-      parallel_for(takers.size(), parallel, 64,
-                   [&](std::size_t i) { taker_sees[i] = depth.sees(x, takers[i], g.point(takers[i]), x_clear); });
-      std::size_t taken = 0;
-      listed.emplace_back();
-      for(std::size_t i = 0; i < takers.size(); ++i)
-      {
-        const Index v = takers[i];
-        if(!taker_sees[i] || size[label[v]] <= 1) continue;
-        --size[label[v]];
-        label[v] = j_node;
-        blind[v] = 0;
-        listed.back().push_back(v);
-        ++taken;
-      }
-      if(taken == 0)
-      {
-        listed.pop_back();
-        continue;
-      }
-      r.xyz.insert(r.xyz.end(), x, x + 3);
-      size.push_back(taken);
-      node_component.push_back(component[centre_vertex]);
-      node_inside.push_back(1);
-      degree.push_back(2);
-      r.edges[e] = {a, j_node};
-      r.edges.push_back({b, j_node});
-      joint = j_node;
+      // The inner nodes' vertices must leave nodes that keep others (the
+      // joint's split may have taken some since).
+      std::vector<std::size_t> leaving(r.number_of_nodes(), 0);
+      for(const auto& q : inner) ++leaving[label[q.second]];
+      for(const auto& q : inner)
+        if(size[label[q.second]] <= leaving[label[q.second]]) joint = no_index;
     }
     if(joint == no_index) continue;
+    // The inner nodes, from the joint towards the leaf.
+    Index attach = joint;
+    for(std::size_t j = inner.size(); j-- > 0;)
+    {
+      const Index v = inner[j].second, q = Index(r.number_of_nodes());
+      --size[label[v]];
+      label[v] = q;
+      blind[v] = 0;
+      size.push_back(1);
+      listed.push_back({v});
+      r.xyz.insert(r.xyz.end(), inner[j].first.begin(), inner[j].first.end());
+      r.edges.push_back({attach, q});
+      node_component.push_back(part);
+      node_inside.push_back(1);
+      degree.push_back(1);
+      ++degree[attach];
+      attach = q;
+    }
+    if(!inner.empty()) ++added;
     const Index c = Index(r.number_of_nodes());
     size.push_back(0);
     listed.emplace_back();
@@ -235,19 +394,19 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
       blind[v] = 0;
       listed.back().push_back(v);
     }
-    if(size[c] == 0)
+    if(size[c] == 0)  // (the last inner node, if any, is then the leaf)
     {
       size.pop_back();
       listed.pop_back();
       continue;
     }
     r.xyz.insert(r.xyz.end(), m, m + 3);
-    r.edges.push_back({joint, c});
-    node_component.push_back(component[centre_vertex]);
+    r.edges.push_back({attach, c});
+    node_component.push_back(part);
     node_inside.push_back(1);
     degree.push_back(1);
-    ++degree[joint];
-    ++added;
+    ++degree[attach];
+    if(inner.empty()) ++added;
   }
   std::sort(r.edges.begin(), r.edges.end());
   return added;
