@@ -948,6 +948,18 @@ BOOST_AUTO_TEST_CASE(branches_bend_through_the_inside_where_no_straight_one_fits
   BOOST_TEST(e.reliability_own_node >= 0.998);
 }
 
+BOOST_AUTO_TEST_CASE(what_a_leaf_leaves_blind_gets_another_round)
+{
+  // dino.off's largest blind patch (35 vertices) sees its first leaf from
+  // only 13 of them; the rest form a patch of their own in the next round,
+  // and so on: one branch a round, 99.08% -> 99.67% own node visible.
+  Mesh mesh = read_cgal_mesh("dino.off");
+  const Result r = check_closed_shape("dino.off", mesh, 0);
+  BOOST_TEST(r.report.branches_added >= 3u);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
+  BOOST_TEST(e.reliability_own_node >= 0.995);
+}
+
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
 {
   for(const char* name : {"hand.off", "dino.off", "armadillo.off"})

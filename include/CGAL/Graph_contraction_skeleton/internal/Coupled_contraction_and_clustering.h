@@ -426,7 +426,8 @@ public:
   ///    to the nearest node they see (visible_mapping.h), then every large
   ///    patch of vertices that still see none gets a branch of its own
   ///    (branches_for_blind_patches.h), and the blind vertices go to the
-  ///    nearest node they see again.
+  ///    nearest node they see again; the last two, up to branch_rounds
+  ///    times, while branches are added.
   Reliable_slicing make_reliable(const Refined_skeleton& slicing) const
   {
     Reliable_slicing out;
@@ -466,11 +467,17 @@ public:
     {
       out.vertices_mapped_apart = map_blind_vertices_to_nearest_seen_nodes(
         surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
-      out.branches_added = add_branches_for_blind_patches(surface_, topo_.triangle_flipped, depth, settings_.parallel,
-                                                          topo_.component, r, still_blind);
-      if(out.branches_added > 0)
+      // A leaf may see only part of its patch: what the new nodes leave
+      // blind is a patch again, for the next round.
+      for(int round = 0; round < branch_rounds; ++round)
+      {
+        const std::size_t added = add_branches_for_blind_patches(surface_, topo_.triangle_flipped, depth,
+                                                                 settings_.parallel, topo_.component, r, still_blind);
+        if(added == 0) break;
+        out.branches_added += added;
         out.vertices_mapped_apart += map_blind_vertices_to_nearest_seen_nodes(
           surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
+      }
     }
     return out;
   }
@@ -1190,6 +1197,13 @@ private:
   // slicing lost targets on loops_1 remeshed at twice its edge length and
   // genus5's copy too (doc/quality_history.md).
   static constexpr std::size_t subdivide_below = 1000;
+  // Rounds of branches for the parts that no node sees (make_reliable()):
+  // a leaf that sees a third of its patch (dino's 35 vertices: 13) leaves
+  // the rest to the next round. Of CGAL's meshes and those of ../shared,
+  // dino and lucy still add a branch in the third round, and a CAD part
+  // (rotor_small) keeps adding two a round until the fifth; the bound
+  // keeps such a case from growing a tuft of leaves.
+  static constexpr int branch_rounds = 3;
   std::size_t fewest_nodes_ = 0;
   double mean_edge_ = 1, mean_weight_ = 1;
   std::vector<double> normal_;       // unit outward vertex normals
