@@ -829,17 +829,20 @@ BOOST_AUTO_TEST_CASE(eights_vertices_see_their_nodes)
 // node of their patch go, last, to the nearest node they see: on these
 // meshes, where no branch is added (below), only the map changes, not the
 // skeleton. Measured (own node visible, clusters kept connected -> by
-// default): triceratops 97.6% -> 99.61%, homer 95.1% -> 99.11%; every
+// default): triceratops 97.6% -> 99.61%, eight 98.10% -> 100%; every
 // vertex that one of its 16 nearest nodes sees (the evaluation's "any
 // node") then sees its own. The bounds are a little under the measured
-// values.
+// values. (homer.off, here before, gets branches since a patch needs
+// only 1/2000 of its component's area.)
 BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
 {
-  for(auto m : {std::make_pair("triceratops.off", 0.995), std::make_pair("homer.off", 0.99)})
+  struct Case { const char* name; long genus; double bound; };
+  for(const Case& m : {Case{"triceratops.off", 0, 0.995}, Case{"eight.off", 2, 0.999}})
   {
-    Mesh mesh = read_cgal_mesh(m.first), copy = mesh;
-    const Result connected = check_closed_shape(m.first, mesh, 0, true), r = check_closed_shape(m.first, copy, 0);
-    BOOST_TEST_CONTEXT(m.first)
+    Mesh mesh = read_cgal_mesh(m.name), copy = mesh;
+    const Result connected = check_closed_shape(m.name, mesh, m.genus, true),
+                 r = check_closed_shape(m.name, copy, m.genus);
+    BOOST_TEST_CONTEXT(m.name)
     {
       BOOST_TEST(r.report.vertices_mapped_apart > 0u);
       BOOST_TEST(r.report.branches_added == 0u);
@@ -855,7 +858,7 @@ BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
       BOOST_TEST(changed == r.report.vertices_mapped_apart);
       const gcs::Skeleton_evaluation before = gcs::evaluate_skeleton(mesh, connected.skeleton);
       const gcs::Skeleton_evaluation after = gcs::evaluate_skeleton(copy, r.skeleton);
-      BOOST_TEST(after.reliability_own_node >= m.second);
+      BOOST_TEST(after.reliability_own_node >= m.bound);
       BOOST_TEST(after.reliability_own_node > before.reliability_own_node);
       BOOST_TEST(after.reliability_own_node >= after.reliability_any_node - 1e-3);
     }

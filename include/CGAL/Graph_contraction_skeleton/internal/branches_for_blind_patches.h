@@ -74,7 +74,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
                                                   std::vector<char>& blind, std::size_t min_vertices = 10,
-                                                  double min_area_fraction = 1e-3, std::size_t max_inner_nodes = 8)
+                                                  double min_area_fraction = 5e-4, std::size_t max_inner_nodes = 8)
 {
   const std::size_t n = g.number_of_vertices();
   if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
