@@ -963,6 +963,19 @@ BOOST_AUTO_TEST_CASE(what_a_leaf_leaves_blind_gets_another_round)
   BOOST_TEST(e.reliability_own_node >= 0.995);
 }
 
+BOOST_AUTO_TEST_CASE(a_ball_whose_centre_ends_outside_gives_way_to_a_neighbours)
+{
+  // man.off: for one blind patch (53 vertices) the ball at its most
+  // central vertex does not shrink and its centre ends outside the shape;
+  // the next most central vertex's ball is inside and makes the leaf:
+  // three branches instead of two, own node visible 95.02% -> 95.15%.
+  Mesh mesh = read_cgal_mesh("man.off");
+  const Result r = check_closed_shape("man.off", mesh, 0);
+  BOOST_TEST(r.report.branches_added >= 3u);
+  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
+  BOOST_TEST(e.reliability_own_node >= 0.9514);
+}
+
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)
 {
   for(const char* name : {"hand.off", "dino.off", "armadillo.off"})

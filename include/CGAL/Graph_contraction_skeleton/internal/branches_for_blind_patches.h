@@ -47,8 +47,9 @@ namespace internal {
 /// branches whatever the mesh's resolution) and at least that of a disc of
 /// the ball's radius: the centre of the largest ball inside touching
 /// the patch's most central vertex (the last one a breadth-first search from
-/// the patch's rim reaches; shrinking_ball.h), if it is strictly inside and
-/// sees at least `min_vertices` of the patch. Its edge goes to the nearest
+/// the patch's rim reaches; shrinking_ball.h; where that centre is not
+/// strictly inside, the next most central vertex's, up to `centre_tries`
+/// of them), if it sees at least `min_vertices` of the patch. Its edge goes to the nearest
 /// point of the skeleton of the same component (`component`, per vertex)
 /// that it sees through the inside, among the 32 nearest of the nodes and
 /// the 15 points inside every edge; a point inside an edge becomes a node
@@ -74,7 +75,8 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
                                                   std::vector<char>& blind, std::size_t min_vertices = 10,
-                                                  double min_area_fraction = 5e-4, std::size_t max_inner_nodes = 8)
+                                                  double min_area_fraction = 5e-4, std::size_t max_inner_nodes = 8,
+                                                  std::size_t centre_tries = 8)
 {
   const std::size_t n = g.number_of_vertices();
   if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
@@ -268,17 +270,30 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
           ring[*q] = ring[queue[h]] + 1;
           queue.push_back(*q);
         }
-    const Index centre_vertex = queue.back();
     for(std::size_t i = 0; i < count; ++i) ring[patch[i]] = no_index;
-    // The ball, from a radius as large as the patch.
-    double extent = 0;
-    for(std::size_t i = 0; i < count; ++i) extent = std::max(extent, length_between(g.point(patch[i]), g.point(centre_vertex)));
-    double inward[3], m[3];
-    if(!inward_normal(g, triangle_flipped, centre_vertex, inward)) continue;
-    const double radius = shrinking_ball(
-      g, centre_vertex, inward, std::max(extent, 1e-12),
-      [&depth](const double* c, double* q, Index& hint) { depth.closest_point(c, q, hint); }, 32, m);
-    if(!(radius > 0) || area < M_PI * radius * radius || !depth.is_strictly_inside(m)) continue;
+    // The ball, from a radius as large as the patch. At a thin tip (an
+    // octopus's arm) the ball at the most central vertex does not shrink
+    // (the surface closest to its centre is the vertex's own ring) and its
+    // centre ends outside: then the next most central vertex's, up to
+    // `centre_tries` of them.
+    Index centre_vertex = no_index;
+    double extent = 0, radius = 0, m[3];
+    for(std::size_t t = 0; t < std::min(centre_tries, queue.size()) && centre_vertex == no_index; ++t)
+    {
+      const Index v = queue[queue.size() - 1 - t];
+      double reach = 0, inward[3];
+      for(std::size_t i = 0; i < count; ++i) reach = std::max(reach, length_between(g.point(patch[i]), g.point(v)));
+      if(!inward_normal(g, triangle_flipped, v, inward)) continue;
+      radius = shrinking_ball(
+        g, v, inward, std::max(reach, 1e-12),
+        [&depth](const double* c, double* q, Index& hint) { depth.closest_point(c, q, hint); }, 32, m);
+      if(radius > 0 && depth.is_strictly_inside(m))
+      {
+        centre_vertex = v;
+        extent = reach;
+      }
+    }
+    if(centre_vertex == no_index || area < M_PI * radius * radius) continue;
     const double clear = depth.clear_radius(m);
     sees.assign(count, 0);
     parallel_for(count, parallel, 64, [&](std::size_t i) { sees[i] = depth.sees(m, patch[i], g.point(patch[i]), clear); });
