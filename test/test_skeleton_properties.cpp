@@ -870,11 +870,13 @@ BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
 // of the largest ball inside that touches the patch, joined to the nearest
 // point of the skeleton it sees through the inside. Measured (own node
 // visible, clusters kept connected -> mapped apart only -> with branches):
-// hand 89.1% -> 97.6% -> 99.499% (one branch), armadillo 96.2% -> 99.51% ->
-// 99.79% (one). The bounds are a little under the measured values.
+// hand 89.1% -> 97.6% -> 99.67% (two branches; the second for a patch of
+// 0.79 times the area of its ball's disc, which needs half), armadillo
+// 96.2% -> 99.51% -> 99.83% (two). The bounds are a little under the
+// measured values.
 BOOST_AUTO_TEST_CASE(patches_that_no_node_sees_get_a_branch)
 {
-  for(auto m : {std::make_pair("hand.off", 0.99), std::make_pair("armadillo.off", 0.997)})
+  for(auto m : {std::make_pair("hand.off", 0.9965), std::make_pair("armadillo.off", 0.998)})
   {
     Mesh mesh = read_cgal_mesh(m.first), copy = mesh;
     const Result connected = check_closed_shape(m.first, mesh, 0, true), r = check_closed_shape(m.first, copy, 0);

@@ -44,8 +44,9 @@ namespace internal {
 /// `blind[v]` (of closed components; they see no node) of at least
 /// `min_vertices` vertices whose area (`g.weight`) is at least
 /// `min_area_fraction` of their component's (so that the same parts get
-/// branches whatever the mesh's resolution) and at least that of a disc of
-/// the ball's radius: the centre of the largest ball inside touching
+/// branches whatever the mesh's resolution) and at least `min_disc_fraction`
+/// of that of a disc of the ball's radius (a shallow dent in a thick part
+/// is not a protrusion): the centre of the largest ball inside touching
 /// the patch's most central vertex (the last one a breadth-first search from
 /// the patch's rim reaches; shrinking_ball.h; where that centre is not
 /// strictly inside, the next most central vertex's, up to `centre_tries`
@@ -76,7 +77,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
                                                   const std::vector<Index>& component, Refined_skeleton& r,
                                                   std::vector<char>& blind, std::size_t min_vertices = 10,
                                                   double min_area_fraction = 5e-4, std::size_t max_inner_nodes = 8,
-                                                  std::size_t centre_tries = 8)
+                                                  std::size_t centre_tries = 8, double min_disc_fraction = 0.5)
 {
   const std::size_t n = g.number_of_vertices();
   if(depth.empty() || blind.size() != n || r.number_of_nodes() == 0) return 0;
@@ -293,7 +294,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
         extent = reach;
       }
     }
-    if(centre_vertex == no_index || area < M_PI * radius * radius) continue;
+    if(centre_vertex == no_index || area < min_disc_fraction * M_PI * radius * radius) continue;
     const double clear = depth.clear_radius(m);
     sees.assign(count, 0);
     parallel_for(count, parallel, 64, [&](std::size_t i) { sees[i] = depth.sees(m, patch[i], g.point(patch[i]), clear); });
