@@ -953,16 +953,26 @@ BOOST_AUTO_TEST_CASE(branches_bend_through_the_inside_where_no_straight_one_fits
   BOOST_TEST(e.reliability_own_node >= 0.998);
 }
 
+// A closed mesh of genus 0 from CGAL's data, skeletonized by default: at
+// least `branches` branches and at least `own_node` of its vertices seeing
+// their own node.
+void check_branches(const char* name, std::size_t branches, double own_node)
+{
+  Mesh mesh = read_cgal_mesh(name);
+  const Result r = check_closed_shape(name, mesh, 0);
+  BOOST_TEST_CONTEXT(name)
+  {
+    BOOST_TEST(r.report.branches_added >= branches);
+    BOOST_TEST(gcs::evaluate_skeleton(mesh, r.skeleton).reliability_own_node >= own_node);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(what_a_leaf_leaves_blind_gets_another_round)
 {
   // dino.off's largest blind patch (35 vertices) sees its first leaf from
   // only 13 of them; the rest form a patch of their own in the next round,
   // and so on: one branch a round, 99.08% -> 99.67% own node visible.
-  Mesh mesh = read_cgal_mesh("dino.off");
-  const Result r = check_closed_shape("dino.off", mesh, 0);
-  BOOST_TEST(r.report.branches_added >= 3u);
-  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
-  BOOST_TEST(e.reliability_own_node >= 0.995);
+  check_branches("dino.off", 3, 0.995);
 }
 
 BOOST_AUTO_TEST_CASE(a_ball_whose_centre_ends_outside_gives_way_to_a_neighbours)
@@ -971,11 +981,7 @@ BOOST_AUTO_TEST_CASE(a_ball_whose_centre_ends_outside_gives_way_to_a_neighbours)
   // central vertex does not shrink and its centre ends outside the shape;
   // the next most central vertex's ball is inside and makes the leaf:
   // three branches instead of two, own node visible 95.02% -> 95.15%.
-  Mesh mesh = read_cgal_mesh("man.off");
-  const Result r = check_closed_shape("man.off", mesh, 0);
-  BOOST_TEST(r.report.branches_added >= 3u);
-  const gcs::Skeleton_evaluation e = gcs::evaluate_skeleton(mesh, r.skeleton);
-  BOOST_TEST(e.reliability_own_node >= 0.9514);
+  check_branches("man.off", 3, 0.9514);
 }
 
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)

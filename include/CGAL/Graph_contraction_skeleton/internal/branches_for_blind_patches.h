@@ -30,9 +30,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <functional>
 #include <limits>
-#include <queue>
 #include <utility>
 #include <vector>
 
@@ -70,7 +68,7 @@ namespace internal {
 /// cluster is emptied. `triangle_flipped`: per
 /// triangle, as in Input_topology. Patches are taken in the order of their
 /// first vertex; only the visibility tests run in parallel, so the result
-/// does not depend on `parallel`. Returns the number of leaves added;
+/// does not depend on `parallel`. Returns the number of branches added;
 /// `blind` is updated.
 inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const std::vector<char>& triangle_flipped,
                                                   const Interior_depth& depth, bool parallel,
@@ -200,35 +198,24 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
   };
 
   // The surface's shortest path (along the edges) from vertex s to the
-  // nearest vertex that is not blind, s first; just s if there is none.
+  // nearest vertex that is not blind (of the lowest index among the
+  // nearest), s first; just s if there is none.
   std::vector<double> distance(n, std::numeric_limits<double>::infinity());
   std::vector<Index> parent(n, no_index);
   auto shortest_path_to_seeing_vertex = [&](Index s) {
-    using Item = std::pair<double, Index>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
     std::vector<Index> touched{s};
     distance[s] = 0;
-    queue.push({0., s});
+    shortest_distances(
+      g, {s}, distance, [&](Index v, Index) { return blind[v] != 0; },
+      [&](Index v, Index w, std::size_t) { return length_between(g.point(v), g.point(w)); },
+      [&](Index v, Index w) {
+        parent[w] = v;
+        touched.push_back(w);
+      });
     Index end = no_index;
-    while(!queue.empty() && end == no_index)
-    {
-      const Item top = queue.top();
-      queue.pop();
-      const Index v = top.second;
-      if(top.first > distance[v]) continue;
-      if(!blind[v]) { end = v; break; }
-      for(const Index* q = g.neighbours_begin(v); q != g.neighbours_end(v); ++q)
-      {
-        const double d = distance[v] + length_between(g.point(v), g.point(*q));
-        if(d < distance[*q])
-        {
-          if(distance[*q] == std::numeric_limits<double>::infinity()) touched.push_back(*q);
-          distance[*q] = d;
-          parent[*q] = v;
-          queue.push({d, *q});
-        }
-      }
-    }
+    for(Index v : touched)
+      if(!blind[v] && (end == no_index || distance[v] < distance[end] || (distance[v] == distance[end] && v < end)))
+        end = v;
     std::vector<Index> path;
     for(Index v = end; v != no_index && v != s; v = parent[v]) path.push_back(v);
     path.push_back(s);
