@@ -917,7 +917,7 @@ BOOST_AUTO_TEST_CASE(patches_that_no_node_sees_get_a_branch)
 
 BOOST_AUTO_TEST_CASE(branches_bend_through_the_inside_where_no_straight_one_fits)
 {
-  // elephant.off's two large blind patches (an ear's back, 61 and 28
+  // elephant.off's two large blind patches (61 vertices on an ear, and 28
   // vertices) see no point of the skeleton from their medial points: their
   // branches run through the medial points of the surface's shortest path
   // to vertices that see their node. Without them, 96.7% of the vertices
