@@ -411,7 +411,7 @@ public:
     std::size_t branches_added = 0;        ///< branches for patches that saw no node, unless clusters stay connected
   };
 
-  /// The slicing made reliable, in three steps that read only the surface,
+  /// The slicing made reliable, in steps that read only the surface,
   /// the slicing and the depth queries (so slice_surface() takes them
   /// beside the iterations when parallel):
   ///  - on closed components, every node that is not strictly inside moves
