@@ -22,6 +22,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <vector>
 
@@ -143,26 +144,47 @@ public:
         if(pinned != nullptr && (*pinned)[v]) continue;
         const Index a = label_[v];
         if(size_[a] <= 1) continue;
-        // Distinct neighbouring clusters.
+        // The labels of v's neighbours are read once: around a mesh vertex
+        // (an ordered link of at most 64) they are kept with, as bit masks
+        // over the link, who is in a; the tests below then read the masks.
+        const Index* nb = g_.neighbours_begin(v);
+        const std::size_t k = g_.degree(v);
+        const Link_kind kind = g_.link.empty() ? Link_kind::unordered : g_.link[v];
+        const bool ordered = kind != Link_kind::unordered && k <= 64;
+        Index around[64];
+        std::uint64_t in_a = 0;
+        // Distinct neighbouring clusters, in the order they are met.
         std::size_t nc = 0;
-        for(const Index* p = g_.neighbours_begin(v); p != g_.neighbours_end(v); ++p)
+        for(std::size_t i = 0; i < k; ++i)
         {
-          const Index b = label_[*p];
-          if(b == a) continue;
+          const Index b = label_[nb[i]];
+          if(ordered) around[i] = b;
+          if(b == a)
+          {
+            in_a |= std::uint64_t(1) << (i & 63);
+            continue;
+          }
           bool seen = false;
-          for(std::size_t i = 0; i < nc; ++i) seen = seen || candidates[i] == b;
+          for(std::size_t j = 0; j < nc; ++j) seen = seen || candidates[j] == b;
           if(!seen && nc < 64) candidates[nc++] = b;
         }
         if(nc == 0) continue;
         // Whether v may leave a does not depend on where it goes: asked
         // once, before any candidate is weighed.
-        if(!keeps_connected(v, a)) continue;
+        if(ordered ? link_runs(in_a, k, kind) != 1 : !keeps_connected(v, a)) continue;
+        auto admissible = [&](Index b) {
+          if(!ordered) return admissible_given_connected(v, a, b, moves);
+          std::uint64_t in_b = 0;
+          for(std::size_t i = 0; i < k; ++i) in_b |= std::uint64_t(around[i] == b) << i;
+          if(moves == Moves::compact && popcount(in_a) > popcount(in_b) + 1) return false;
+          return moves == Moves::connected || link_runs(in_b, k, kind) == 1;
+        };
         Index best = no_index;
         double best_delta = -tol;
         for(std::size_t i = 0; i < nc; ++i)
         {
           const double d = energy.delta(*this, v, a, candidates[i]);
-          if(d < best_delta && admissible_given_connected(v, a, candidates[i], moves))
+          if(d < best_delta && admissible(candidates[i]))
           {
             best_delta = d;
             best = candidates[i];
@@ -204,6 +226,30 @@ public:
   }
 
 private:
+  static int popcount(std::uint64_t m)
+  {
+#if defined(__GNUC__) || defined(__clang__)
+    return __builtin_popcountll(m);
+#else
+    int n = 0;
+    for(; m != 0; m &= m - 1) ++n;
+    return n;
+#endif
+  }
+
+  // count_link_runs() (Surface_graph.h) on an ordered link of k <= 64
+  // neighbours, the set given as a mask (bit i: neighbour i): a run starts
+  // at every member whose predecessor is not one (in a fan the first
+  // neighbour has none); a whole cycle is one run.
+  static int link_runs(std::uint64_t in, std::size_t k, Link_kind kind)
+  {
+    const std::uint64_t all = k == 64 ? ~std::uint64_t(0) : (std::uint64_t(1) << k) - 1;
+    if(kind == Link_kind::cycle && in == all) return 1;
+    std::uint64_t predecessor_in = in << 1;
+    if(kind == Link_kind::cycle) predecessor_in |= (in >> (k - 1)) & 1;
+    return popcount(in & ~predecessor_in & all);
+  }
+
   // Whether moving v from a to b obeys `moves`, once keeps_connected(v, a)
   // holds.
   bool admissible_given_connected(Index v, Index a, Index b, Moves moves) const
