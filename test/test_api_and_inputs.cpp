@@ -18,11 +18,13 @@
 #include <CGAL/boost/graph/IO/polygon_mesh_io.h>
 #include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/extract_graph_contraction_skeleton.h>
+#include <CGAL/extract_graph_contraction_skeleton_from_polygon_soup.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 
 #include <boost/property_map/property_map.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -393,6 +395,113 @@ BOOST_AUTO_TEST_CASE(non_manifold_polygons_are_rejected)
   // The same tetrahedron twice, once reversed: consistent orientation fails.
   const std::vector<std::vector<Index> > flipped = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 3, 2}};
   BOOST_CHECK_THROW(gcs::internal::surface_graph_from_polygons(p, flipped, g, t), gcs::Invalid_input);
+}
+
+BOOST_AUTO_TEST_SUITE_END()
+
+// The polygon soup entry point gives what the mesh one gives on the mesh of
+// the same points and faces, whatever the soup's types; and it checks its
+// input as the mesh one does.
+BOOST_AUTO_TEST_SUITE(polygon_soup)
+
+template <class Soup_skeleton, class Mesh_skeleton>
+void check_same_skeleton(const Soup_skeleton& a, const std::vector<std::size_t>& node_a, const Mesh_skeleton& b,
+                         const Mesh& m, const std::map<Mesh::Vertex_index, std::size_t>& node_b)
+{
+  BOOST_TEST_REQUIRE(boost::num_vertices(a) == boost::num_vertices(b));
+  BOOST_TEST_REQUIRE(boost::num_edges(a) == boost::num_edges(b));
+  for(std::size_t i = 0; i < boost::num_vertices(a); ++i)
+  {
+    BOOST_TEST(a[i].point.x() == b[i].point.x());
+    BOOST_TEST(a[i].point.y() == b[i].point.y());
+    BOOST_TEST(a[i].point.z() == b[i].point.z());
+    BOOST_TEST_REQUIRE(a[i].vertices.size() == b[i].vertices.size());
+    for(std::size_t k = 0; k < a[i].vertices.size(); ++k)
+      BOOST_TEST(a[i].vertices[k] == std::size_t(b[i].vertices[k]));
+  }
+  std::set<std::pair<std::size_t, std::size_t> > ea, eb;
+  for(auto e : CGAL::make_range(edges(a))) ea.insert(std::minmax(source(e, a), target(e, a)));
+  for(auto e : CGAL::make_range(edges(b))) eb.insert(std::minmax(source(e, b), target(e, b)));
+  BOOST_TEST((ea == eb));
+  BOOST_TEST_REQUIRE(node_a.size() == m.number_of_vertices());
+  for(Mesh::Vertex_index v : m.vertices()) BOOST_TEST(node_a[std::size_t(v)] == node_b.at(v));
+}
+
+// Triangles as std::array<int, 3>, points through a point_map; and quads as
+// std::vector<std::size_t> (fan-triangulated as the mesh's are).
+BOOST_AUTO_TEST_CASE(soup_gives_the_meshs_skeleton)
+{
+  for(int quads = 0; quads < 2; ++quads)
+  {
+    const Mesh m = quads ? quad_torus() : gcs_test::genus2().mesh;
+    std::vector<std::pair<EPICK::Point_3, int> > points;
+    for(Mesh::Vertex_index v : m.vertices()) points.emplace_back(m.point(v), int(v));
+    std::vector<std::array<int, 3> > triangles;
+    std::vector<std::vector<std::size_t> > polygons;
+    for(Mesh::Face_index f : m.faces())
+    {
+      std::vector<std::size_t> face;
+      for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m)) face.push_back(std::size_t(v));
+      if(face.size() == 3) triangles.push_back({int(face[0]), int(face[1]), int(face[2])});
+      polygons.push_back(face);
+    }
+    BOOST_TEST_REQUIRE((quads ? triangles.empty() : triangles.size() == m.number_of_faces()));
+
+    CGAL::Graph_contraction_skeletonization<Mesh>::Skeleton from_mesh;
+    std::map<Mesh::Vertex_index, std::size_t> store;
+    boost::associative_property_map<std::map<Mesh::Vertex_index, std::size_t> > mesh_node(store);
+    const auto r_mesh = CGAL::extract_graph_contraction_skeleton(m, from_mesh, mesh_node, np::random_seed(3u));
+
+    gcs::Polygon_soup_skeleton<EPICK::Point_3> from_soup;
+    std::vector<std::size_t> soup_node(points.size(), std::size_t(-1));
+    const auto point_map = CGAL::First_of_pair_property_map<std::pair<EPICK::Point_3, int> >();
+    const auto r_soup =
+      quads ? CGAL::extract_graph_contraction_skeleton_from_polygon_soup(
+                points, polygons, from_soup, CGAL::make_property_map(soup_node),
+                CGAL::parameters::point_map(point_map).random_seed(3u))
+            : CGAL::extract_graph_contraction_skeleton_from_polygon_soup(
+                points, triangles, from_soup, CGAL::make_property_map(soup_node),
+                CGAL::parameters::point_map(point_map).random_seed(3u));
+    BOOST_TEST(r_soup.topology_verified == r_mesh.topology_verified);
+    BOOST_TEST(r_soup.iterations == r_mesh.iterations);
+    BOOST_TEST(r_soup.topology_verified);
+    check_same_skeleton(from_soup, soup_node, from_mesh, m, store);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(bad_soups_throw)
+{
+  const std::vector<EPICK::Point_3> p = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {-1, 0, 0}, {0, -1, 0}, {0, 0, -1}};
+  gcs::Polygon_soup_skeleton<EPICK::Point_3> s;
+  std::vector<std::size_t> node(p.size());
+  auto run = [&](const auto& polygons) {
+    return CGAL::extract_graph_contraction_skeleton_from_polygon_soup(p, polygons, s, CGAL::make_property_map(node));
+  };
+  auto message = [&](const auto& polygons) {
+    try { run(polygons); }
+    catch(const gcs::Invalid_input& e) { return std::string(e.what()); }
+    return std::string("no exception");
+  };
+  // A negative index, an index out of range, a repeated vertex.
+  BOOST_TEST(message(std::vector<std::array<int, 3> >{{0, 1, -1}}).find("refers to vertex -1") != std::string::npos);
+  BOOST_TEST(message(std::vector<std::array<int, 3> >{{0, 1, 7}}).find("refers to vertex 7") != std::string::npos);
+  BOOST_TEST(message(std::vector<std::array<int, 3> >{{0, 1, 1}}).find("not all distinct") != std::string::npos);
+  // Two tetrahedra sharing vertex 0.
+  const std::vector<std::array<std::size_t, 3> > bowtie = {{0, 2, 1}, {0, 1, 3}, {0, 3, 2}, {1, 2, 3},
+                                                           {0, 5, 4}, {0, 4, 6}, {0, 6, 5}, {4, 5, 6}};
+  BOOST_TEST(message(bowtie).find("non-manifold vertices") != std::string::npos);
+  // A parameter out of range is named before the soup is read.
+  BOOST_CHECK_THROW(CGAL::extract_graph_contraction_skeleton_from_polygon_soup(
+                      p, bowtie, s, CGAL::make_property_map(node), np::reduction_ratio(0.)),
+                    gcs::Invalid_input);
+  // No points, no polygons: an empty skeleton.
+  const std::vector<EPICK::Point_3> none;
+  const std::vector<std::vector<std::size_t> > no_faces;
+  std::vector<std::size_t> no_nodes;
+  const auto r = CGAL::extract_graph_contraction_skeleton_from_polygon_soup(none, no_faces, s,
+                                                                           CGAL::make_property_map(no_nodes));
+  BOOST_TEST(boost::num_vertices(s) == 0u);
+  BOOST_TEST(r.components.empty());
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -22,7 +22,7 @@
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/split_graph_into_polylines.h>
-#include <CGAL/extract_graph_contraction_skeleton.h>
+#include <CGAL/extract_graph_contraction_skeleton_from_polygon_soup.h>
 #include <CGAL/extract_mean_curvature_flow_skeleton.h>
 #include <CGAL/Graph_contraction_skeleton/evaluation.h>
 
@@ -234,36 +234,50 @@ Truth read_truth(const std::string& file)
   return truth;
 }
 
-// Builds the mesh with vertex i = the file's point i, so that the map file
-// follows the input's vertex order.
-Mesh read_mesh(const std::string& file)
+// The input as a polygon soup: points in the file's order, polygons as
+// indices into them.
+struct Soup
+{
+  std::vector<Point> points;
+  std::vector<std::vector<std::size_t> > polygons;
+};
+
+Soup read_soup(const std::string& file)
 {
   {
     std::ifstream probe(file);
     if(!probe) fail("cannot open '" + file + "'");
   }
-  std::vector<Point> points;
-  std::vector<std::vector<std::size_t> > polygons;
+  Soup soup;
   // A plain ASCII OFF file is parsed by plain_off_reader.h (0.6 s instead of
   // CGAL's 4.2 s on 1.66M vertices); any other file, and any OFF file it
   // declines, by CGAL.
   const std::size_t dot = file.find_last_of('.');
   std::string extension = dot == std::string::npos ? std::string() : file.substr(dot + 1);
   for(char& ch : extension) ch = char(std::tolower(static_cast<unsigned char>(ch)));
-  if(!(extension == "off" && plain_off::read(file, points, polygons)) &&
-     !CGAL::IO::read_polygon_soup(file, points, polygons, CGAL::parameters::verbose(false)))
+  if(!(extension == "off" && plain_off::read(file, soup.points, soup.polygons)) &&
+     !CGAL::IO::read_polygon_soup(file, soup.points, soup.polygons, CGAL::parameters::verbose(false)))
     fail("cannot read '" + file + "' as a mesh (supported: .off, .obj, .ply, .stl)");
+  return soup;
+}
+
+// The soup as a mesh, vertex i = point i, so that the map file follows the
+// input's vertex order: for MCF and for the evaluation (gcs reads the soup
+// itself).
+Mesh build_mesh(const Soup& soup, const std::string& file)
+{
   Mesh mesh;
-  mesh.reserve(Mesh::size_type(points.size()), Mesh::size_type(3 * polygons.size()),
-               Mesh::size_type(polygons.size()));
-  for(const Point& p : points) mesh.add_vertex(p);
+  mesh.reserve(Mesh::size_type(soup.points.size()), Mesh::size_type(3 * soup.polygons.size()),
+               Mesh::size_type(soup.polygons.size()));
+  for(const Point& p : soup.points) mesh.add_vertex(p);
   std::vector<Mesh::Vertex_index> face;
-  for(std::size_t f = 0; f < polygons.size(); ++f)
+  for(std::size_t f = 0; f < soup.polygons.size(); ++f)
   {
     face.clear();
-    for(std::size_t v : polygons[f])
+    for(std::size_t v : soup.polygons[f])
     {
-      if(v >= points.size()) fail("face " + std::to_string(f) + " of '" + file + "' refers to a missing vertex");
+      if(v >= soup.points.size())
+        fail("face " + std::to_string(f) + " of '" + file + "' refers to a missing vertex");
       face.push_back(Mesh::Vertex_index(Mesh::size_type(v)));
     }
     if(mesh.add_face(face) == Mesh::null_face())
@@ -308,10 +322,11 @@ struct Progress_printer
   }
 };
 
-Run run_gcs(Mesh& mesh, const Options& opt)
+Run run_gcs(const Soup& soup, const Options& opt)
 {
   Run run;
-  auto node = mesh.add_property_map<Mesh::Vertex_index, std::size_t>("v:skeleton_node", 0).first;
+  std::vector<std::size_t> node(soup.points.size(), 0);
+  gcs::Polygon_soup_skeleton<Point> skeleton;
   const Progress_printer print{opt.quiet, Clock::now()};
   auto progress = [&](const gcs::Progress& p) {
     std::ostringstream what;
@@ -329,8 +344,8 @@ Run run_gcs(Mesh& mesh, const Options& opt)
   try
   {
     namespace np = gcs::parameters;
-    report = CGAL::extract_graph_contraction_skeleton<CGAL::Parallel_if_available_tag>(
-      mesh, run.skeleton, node,
+    report = CGAL::extract_graph_contraction_skeleton_from_polygon_soup<CGAL::Parallel_if_available_tag>(
+      soup.points, soup.polygons, skeleton, CGAL::make_property_map(node),
       np::combine(np::initial_seed_count(opt.initial_seeds), np::reduction_ratio(opt.reduction_ratio),
                   np::eccentricity_weight(opt.eccentricity_weight),
                   np::maximum_number_of_iterations(opt.max_iterations), np::node_spacing(opt.node_spacing),
@@ -342,8 +357,16 @@ Run run_gcs(Mesh& mesh, const Options& opt)
     fail("invalid input '" + opt.input + "': " + e.what());
   }
   run.seconds = std::chrono::duration<double>(Clock::now() - print.start).count();
-  for(Mesh::Vertex_index v : mesh.vertices()) run.node_of.push_back(long(node[v]));
-  mesh.remove_property_map(node);
+  run.node_of.assign(node.begin(), node.end());
+  // The tool's skeleton type is MCF's, of mesh vertices: point i is mesh
+  // vertex i (build_mesh()).
+  for(auto n : CGAL::make_range(vertices(skeleton)))
+  {
+    const auto s = boost::add_vertex(run.skeleton);
+    run.skeleton[s].point = skeleton[n].point;
+    for(std::size_t i : skeleton[n].vertices) run.skeleton[s].vertices.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
+  }
+  for(auto e : CGAL::make_range(edges(skeleton))) boost::add_edge(source(e, skeleton), target(e, skeleton), run.skeleton);
   run.iterations = report.iterations;
   run.converged = report.converged;
   run.topology_verified = report.topology_verified;
@@ -636,13 +659,16 @@ int main(int argc, char** argv)
   const Options opt = parse(argc, argv);
   const Truth truth = opt.ground_truth.empty() ? Truth() : read_truth(opt.ground_truth);
   const Clock::time_point reading = Clock::now();
-  Mesh mesh = read_mesh(opt.input);
+  Soup soup = read_soup(opt.input);
+  const bool mcf = opt.method == Method::MCF;
+  Mesh mesh;
+  if(mcf) mesh = build_mesh(soup, opt.input);
   const double read_seconds = std::chrono::duration<double>(Clock::now() - reading).count();
   if(!opt.quiet && read_seconds > 1.0)  // a large file: say so before the run's own progress
-    std::cerr << "skeletonize: read " << num_vertices(mesh) << " vertices, " << num_faces(mesh) << " faces in "
-              << std::fixed << std::setprecision(1) << read_seconds << std::defaultfloat << " s\n";
-  const bool mcf = opt.method == Method::MCF;
-  const Run run = mcf ? run_mcf(mesh, opt) : run_gcs(mesh, opt);
+    std::cerr << "skeletonize: read " << soup.points.size() << " vertices, " << soup.polygons.size()
+              << " faces in " << std::fixed << std::setprecision(1) << read_seconds << std::defaultfloat << " s\n";
+  const Run run = mcf ? run_mcf(mesh, opt) : run_gcs(soup, opt);
+  if(!mcf && opt.evaluate) mesh = build_mesh(soup, opt.input);
   const Skeleton& skeleton = run.skeleton;
 
   const std::string obj = opt.prefix + ".skeleton.obj", map = opt.prefix + ".map.txt",
@@ -691,7 +717,7 @@ int main(int argc, char** argv)
     std::ostringstream j;
     j << std::setprecision(6);
     j << "{\"input\": " << json_string(opt.input) << ", \"method\": \"" << (mcf ? "mcf" : "gcs")
-      << "\", \"vertices\": " << num_vertices(mesh) << ", \"faces\": " << num_faces(mesh)
+      << "\", \"vertices\": " << soup.points.size() << ", \"faces\": " << soup.polygons.size()
       << ", \"components\": " << run.components.size() << ", \"genus\": " << genus
       << ", \"nodes\": " << num_vertices(skeleton) << ", \"edges\": " << num_edges(skeleton)
       << ", \"cycle_rank\": " << cycle_rank << ", \"iterations\": " << run.iterations

@@ -7,9 +7,7 @@
 #ifndef CGAL_GRAPH_CONTRACTION_SKELETONIZATION_H
 #define CGAL_GRAPH_CONTRACTION_SKELETONIZATION_H
 
-#include <CGAL/Graph_contraction_skeleton/internal/Coupled_contraction_and_clustering.h>
-#include <CGAL/Graph_contraction_skeleton/internal/surface_graph_from_polygons.h>
-#include <CGAL/Graph_contraction_skeleton/internal/vertex_order.h>
+#include <CGAL/Graph_contraction_skeleton/internal/skeletonization_setup.h>
 #include <CGAL/Graph_contraction_skeleton/parameters.h>
 
 #include <CGAL/Default.h>
@@ -174,177 +172,15 @@ public:
   {
     using parameters::choose_parameter;
     using parameters::get_parameter;
-    namespace gnp = Graph_contraction_skeleton::internal_np;
+    namespace gi = Graph_contraction_skeleton::internal;
 
     const VertexPointMap vpm = choose_parameter(get_parameter(np, internal_np::vertex_point),
                                                 get_const_property_map(vertex_point, tmesh));
-    settings_.initial_seed_count = double(choose_parameter(get_parameter(np, gnp::initial_seed_count_t()), 200.));
-    settings_.reduction_ratio = double(choose_parameter(get_parameter(np, gnp::reduction_ratio_t()), 0.7));
-    settings_.eccentricity_weight = double(choose_parameter(get_parameter(np, gnp::eccentricity_weight_t()), 1.));
-    settings_.maximum_number_of_iterations =
-      unsigned(choose_parameter(get_parameter(np, gnp::maximum_number_of_iterations_t()), 100u));
-    settings_.node_spacing = double(choose_parameter(get_parameter(np, gnp::node_spacing_t()), 1.));
-    settings_.random_seed = unsigned(choose_parameter(get_parameter(np, internal_np::random_seed), 0u));
-    settings_.connected_clusters = bool(choose_parameter(get_parameter(np, gnp::connected_clusters_t()), false));
-    settings_.parallel = std::is_convertible<ConcurrencyTag, Parallel_tag>::value;
-    verbose_ = choose_parameter(get_parameter(np, internal_np::verbose), false);
-    set_callback(np, get_parameter(np, internal_np::callback));
-    check_settings();
-
+    const Graph_contraction_skeleton::Settings settings =
+      gi::settings_from_parameters(np, std::is_convertible<ConcurrencyTag, Parallel_tag>::value);
+    const bool verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+    // The mesh as points and polygons, vertices numbered in the mesh's order.
     const auto start = std::chrono::steady_clock::now();
-    read_mesh(vpm);
-    const double reading = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    core_.reset(new Core(surface_, topology_, settings_));
-    core_->add_initialisation_time(reading);
-    core_->set_callback([this](const Progress& p) {
-      if(verbose_)
-        std::cerr << "graph contraction: iteration " << p.iteration << ", " << p.nodes << " nodes, "
-                  << p.inessential_triangles << " inessential triangles\n";
-      return !callback_ || callback_(p);
-    });
-  }
-
-  Graph_contraction_skeletonization(const Graph_contraction_skeletonization&) = delete;
-  Graph_contraction_skeletonization& operator=(const Graph_contraction_skeletonization&) = delete;
-
-  /// \name Stepping
-  /// @{
-
-  /// Performs one outer iteration (seed selection, graph contraction,
-  /// surface clustering, graph rebuild). Returns `false`, doing nothing,
-  /// when already converged.
-  bool step() { return core_->step(); }
-
-  /// Whether the skeleton graph has no inessential triangle left.
-  bool converged() const { return core_->converged(); }
-
-  /// Iterates to convergence, certifies the topology (repairing clusters or
-  /// restarting with another seed where the certificate fails), refines the
-  /// graph into one node per slice (unless `node_spacing` is 0) and moves any
-  /// node found outside the shape inside it.
-  Report run()
-  {
-    Report r;
-    core_->run(r);
-    return r;
-  }
-
-  /// The report on the current state: convergence, topology per component,
-  /// insideness of the nodes, and where the time went so far.
-  Report report() const
-  {
-    Report r;
-    core_->evaluate(r);
-    r.time = core_->time_breakdown();
-    return r;
-  }
-
-  /// Number of outer iterations made so far.
-  unsigned iterations() const { return core_->iterations(); }
-  /// @}
-
-  /// \name The current skeleton graph
-  /// @{
-  std::size_t number_of_nodes() const { return core_->output_number_of_nodes(); }
-  std::size_t number_of_edges() const { return core_->output_edges().size(); }
-
-  /// Position of node `i`: between steps, its cluster's area-weighted
-  /// centroid; after `run()`, the refined node's position (the centre of its
-  /// slice's cross-section, a junction where its arms' axes meet, or an
-  /// interior point that replaced a position outside the shape).
-  Point node_point(std::size_t i) const
-  {
-    double p[3];
-    surface_.to_input(core_->output_point(Index(i)), p);
-    return Point(p[0], p[1], p[2]);
-  }
-
-  /// Edges as pairs of node indices, each once with `first < second`.
-  std::vector<std::pair<std::size_t, std::size_t> > edges() const
-  {
-    std::vector<std::pair<std::size_t, std::size_t> > out;
-    for(const auto& e : core_->output_edges()) out.emplace_back(e[0], e[1]);
-    return out;
-  }
-
-  /// Triangles of the graph whose three clusters surround a handle.
-  std::vector<std::array<std::size_t, 3> > essential_triangles() const { return triangles(true); }
-  /// Triangles of the graph that a mesh face realises (a sheet still to contract).
-  std::vector<std::array<std::size_t, 3> > inessential_triangles() const { return triangles(false); }
-
-  /// The node (cluster) of mesh vertex `v`.
-  std::size_t node_of(vertex_descriptor v) const { return core_->output_node_of(Index(get(vertex_index_, v))); }
-  /// @}
-
-  /// \name Output
-  /// @{
-
-  /*!
-  Writes the current skeleton graph into `skeleton`, which is cleared first.
-  \tparam Skeleton a `boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, B>`
-          whose vertex bundle `B` has a member `point` constructible from three doubles
-          and a member `vertices`, a container of `vertex_descriptor` with `push_back()`
-          (this class's `Skeleton` and `Mean_curvature_flow_skeletonization<TriangleMesh>::Skeleton` both are).
-  Node `i` of the graph is skeleton vertex `i`.
-  */
-  template <class SkeletonGraph>
-  void convert_to_skeleton(SkeletonGraph& skeleton) const
-  {
-    using Bundle = typename boost::vertex_bundle_type<SkeletonGraph>::type;
-    using Skeleton_point = typename std::decay<decltype(std::declval<Bundle&>().point)>::type;
-    skeleton.clear();
-    const std::size_t k = number_of_nodes();
-    for(std::size_t i = 0; i < k; ++i)
-    {
-      const auto s = boost::add_vertex(skeleton);
-      double p[3];
-      surface_.to_input(core_->output_point(Index(i)), p);
-      skeleton[s].point = Skeleton_point(p[0], p[1], p[2]);
-    }
-    for(const auto& e : edges()) boost::add_edge(e.first, e.second, skeleton);
-    for(vertex_descriptor v : vertices(tmesh_))  // each list in the mesh's vertex order
-      skeleton[node_of(v)].vertices.push_back(v);
-  }
-
-  /// Writes the node of every mesh vertex into `vertex_to_node`, a writable
-  /// property map from `vertex_descriptor` to `std::size_t` (the skeleton
-  /// vertex of `convert_to_skeleton()`).
-  template <class VertexToNodeMap>
-  void fill_vertex_to_node_map(VertexToNodeMap vertex_to_node) const
-  {
-    for(std::size_t i = 0; i < vertices_.size(); ++i)
-      put(vertex_to_node, vertices_[i], std::size_t(core_->output_node_of(Index(i))));
-  }
-  /// @}
-
-private:
-  using Index = Graph_contraction_skeleton::internal::Index;
-  using Core = Graph_contraction_skeleton::internal::Coupled_contraction_and_clustering;
-  using Vertex_index_map =
-    typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type;
-
-  template <class NP, class F>
-  void set_callback(const NP&, const F& f) { callback_ = f; }
-  template <class NP>
-  void set_callback(const NP&, internal_np::Param_not_found) {}
-
-  void check_settings() const
-  {
-    using Graph_contraction_skeleton::Invalid_input;
-    if(!(settings_.initial_seed_count >= 1))
-      throw Invalid_input("initial_seed_count must be at least 1");
-    if(!(settings_.reduction_ratio > 0 && settings_.reduction_ratio <= 1))
-      throw Invalid_input("reduction_ratio must be in (0, 1]");
-    if(!(settings_.eccentricity_weight >= 0) || !std::isfinite(settings_.eccentricity_weight))
-      throw Invalid_input("eccentricity_weight must be a finite non-negative number");
-    if(!(settings_.node_spacing >= 0) || !std::isfinite(settings_.node_spacing))
-      throw Invalid_input("node_spacing must be a finite non-negative number");
-    if(settings_.maximum_number_of_iterations == 0)
-      throw Invalid_input("maximum_number_of_iterations must be positive");
-  }
-
-  void read_mesh(const VertexPointMap& vpm)
-  {
     vertex_index_ = get(CGAL::dynamic_vertex_property_t<std::size_t>(), tmesh_);
     std::vector<double> xyz;
     for(vertex_descriptor v : vertices(tmesh_))
@@ -365,23 +201,122 @@ private:
       for(vertex_descriptor v : vertices_around_face(halfedge(f, tmesh_), tmesh_))
         polygons.back().push_back(Index(get(vertex_index_, v)));
     }
-    Graph_contraction_skeleton::internal::surface_graph_from_polygons(xyz, polygons, surface_, topology_);
-    // Validated in the input's numbering (its messages name input vertices),
-    // then renumbered breadth-first for locality (internal/vertex_order.h).
-    const std::vector<Index> new_index = Graph_contraction_skeleton::internal::breadth_first_numbering(surface_);
-    Graph_contraction_skeleton::internal::renumber_vertices(surface_, topology_, new_index);
-    std::vector<vertex_descriptor> renumbered(vertices_.size());
-    for(std::size_t i = 0; i < vertices_.size(); ++i)
-    {
-      renumbered[new_index[i]] = vertices_[i];
-      put(vertex_index_, vertices_[i], std::size_t(new_index[i]));
-    }
-    vertices_.swap(renumbered);
+    setup_.reset(new gi::Skeletonization_setup(xyz, polygons, settings, verbose, gi::callback_from_parameters(np),
+                                               start));
   }
+
+  Graph_contraction_skeletonization(const Graph_contraction_skeletonization&) = delete;
+  Graph_contraction_skeletonization& operator=(const Graph_contraction_skeletonization&) = delete;
+
+  /// \name Stepping
+  /// @{
+
+  /// Performs one outer iteration (seed selection, graph contraction,
+  /// surface clustering, graph rebuild). Returns `false`, doing nothing,
+  /// when already converged.
+  bool step() { return setup_->core().step(); }
+
+  /// Whether the skeleton graph has no inessential triangle left.
+  bool converged() const { return setup_->core().converged(); }
+
+  /// Iterates to convergence, certifies the topology (repairing clusters or
+  /// restarting with another seed where the certificate fails), refines the
+  /// graph into one node per slice (unless `node_spacing` is 0) and moves any
+  /// node found outside the shape inside it.
+  Report run()
+  {
+    Report r;
+    setup_->core().run(r);
+    return r;
+  }
+
+  /// The report on the current state: convergence, topology per component,
+  /// insideness of the nodes, and where the time went so far.
+  Report report() const
+  {
+    Report r;
+    setup_->core().evaluate(r);
+    r.time = setup_->core().time_breakdown();
+    return r;
+  }
+
+  /// Number of outer iterations made so far.
+  unsigned iterations() const { return setup_->core().iterations(); }
+  /// @}
+
+  /// \name The current skeleton graph
+  /// @{
+  std::size_t number_of_nodes() const { return setup_->core().output_number_of_nodes(); }
+  std::size_t number_of_edges() const { return setup_->core().output_edges().size(); }
+
+  /// Position of node `i`: between steps, its cluster's area-weighted
+  /// centroid; after `run()`, the refined node's position (the centre of its
+  /// slice's cross-section, a junction where its arms' axes meet, or an
+  /// interior point that replaced a position outside the shape).
+  Point node_point(std::size_t i) const
+  {
+    double p[3];
+    setup_->node_point(i, p);
+    return Point(p[0], p[1], p[2]);
+  }
+
+  /// Edges as pairs of node indices, each once with `first < second`.
+  std::vector<std::pair<std::size_t, std::size_t> > edges() const
+  {
+    std::vector<std::pair<std::size_t, std::size_t> > out;
+    for(const auto& e : setup_->core().output_edges()) out.emplace_back(e[0], e[1]);
+    return out;
+  }
+
+  /// Triangles of the graph whose three clusters surround a handle.
+  std::vector<std::array<std::size_t, 3> > essential_triangles() const { return triangles(true); }
+  /// Triangles of the graph that a mesh face realises (a sheet still to contract).
+  std::vector<std::array<std::size_t, 3> > inessential_triangles() const { return triangles(false); }
+
+  /// The node (cluster) of mesh vertex `v`.
+  std::size_t node_of(vertex_descriptor v) const
+  {
+    return setup_->core().output_node_of(setup_->internal_index(get(vertex_index_, v)));
+  }
+  /// @}
+
+  /// \name Output
+  /// @{
+
+  /*!
+  Writes the current skeleton graph into `skeleton`, which is cleared first.
+  \tparam Skeleton a `boost::adjacency_list<boost::vecS, boost::vecS, boost::undirectedS, B>`
+          whose vertex bundle `B` has a member `point` constructible from three doubles
+          and a member `vertices`, a container of `vertex_descriptor` with `push_back()`
+          (this class's `Skeleton` and `Mean_curvature_flow_skeletonization<TriangleMesh>::Skeleton` both are).
+  Node `i` of the graph is skeleton vertex `i`.
+  */
+  template <class SkeletonGraph>
+  void convert_to_skeleton(SkeletonGraph& skeleton) const
+  {
+    setup_->convert_to_skeleton(skeleton, vertices_);  // each list in the mesh's vertex order
+  }
+
+  /// Writes the node of every mesh vertex into `vertex_to_node`, a writable
+  /// property map from `vertex_descriptor` to `std::size_t` (the skeleton
+  /// vertex of `convert_to_skeleton()`).
+  template <class VertexToNodeMap>
+  void fill_vertex_to_node_map(VertexToNodeMap vertex_to_node) const
+  {
+    for(std::size_t i = 0; i < vertices_.size(); ++i)
+      put(vertex_to_node, vertices_[i], std::size_t(setup_->core().output_node_of(setup_->internal_index(i))));
+  }
+  /// @}
+
+private:
+  using Index = Graph_contraction_skeleton::internal::Index;
+  using Core = Graph_contraction_skeleton::internal::Coupled_contraction_and_clustering;
+  using Vertex_index_map =
+    typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type;
 
   std::vector<std::array<std::size_t, 3> > triangles(bool essential) const
   {
-    const auto& G = core_->skeleton_graph();
+    const auto& G = setup_->core().skeleton_graph();
     const auto& src = essential ? G.essential : G.inessential;
     std::vector<std::array<std::size_t, 3> > out;
     for(const auto& t : src) out.push_back({t[0], t[1], t[2]});
@@ -389,14 +324,9 @@ private:
   }
 
   const TriangleMesh& tmesh_;
-  Vertex_index_map vertex_index_;
-  std::vector<vertex_descriptor> vertices_;
-  Graph_contraction_skeleton::Settings settings_;
-  Graph_contraction_skeleton::internal::Surface_graph surface_;
-  Graph_contraction_skeleton::internal::Input_topology topology_;
-  std::unique_ptr<Core> core_;
-  std::function<bool(const Progress&)> callback_;
-  bool verbose_ = false;
+  Vertex_index_map vertex_index_;            // a vertex's place in vertices(tmesh_)
+  std::vector<vertex_descriptor> vertices_;  // the vertices in that order
+  std::unique_ptr<Graph_contraction_skeleton::internal::Skeletonization_setup> setup_;
 };
 
 } // namespace CGAL

@@ -17,10 +17,12 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iterator>
 #include <numeric>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -108,15 +110,25 @@ inline void normalize_coordinates(const std::vector<double>& points, Surface_gra
     for(int k = 0; k < 3; ++k) g.xyz[3 * v + k] = (points[3 * v + k] - g.origin[k]) * g.unit;
 }
 
-/// Builds `g` from `points` (3 per vertex) and `polygons`; fills `topo`.
-/// Throws Invalid_input on faces of fewer than three distinct vertices,
-/// indices out of range, non-manifold edges or vertices, and inconsistent
-/// orientation. The edges are not indexed: the caller renumbers the
-/// vertices (renumber_vertices(), which indexes them) or calls
+// Whether polygon entry i names one of n vertices.
+template <class Integer>
+bool is_vertex_index(Integer i, std::size_t n)
+{
+  if constexpr(std::is_signed<Integer>::value)
+    if(i < 0) return false;
+  return std::size_t(i) < n;
+}
+
+/// Builds `g` from `points` (3 per vertex) and `polygons` (a random access
+/// range of random access ranges of vertex indices, of any integer type);
+/// fills `topo`. Throws Invalid_input on faces of fewer than three distinct
+/// vertices, indices out of range, non-manifold edges or vertices, and
+/// inconsistent orientation. The edges are not indexed: the caller
+/// renumbers the vertices (renumber_vertices(), which indexes them) or calls
 /// g.index_edges().
-inline void surface_graph_from_polygons(const std::vector<double>& points,
-                                        const std::vector<std::vector<Index> >& polygons,
-                                        Surface_graph& g, Input_topology& topo)
+template <class PolygonRange>
+void surface_graph_from_polygons(const std::vector<double>& points, const PolygonRange& polygons, Surface_graph& g,
+                                 Input_topology& topo)
 {
   const std::size_t n = points.size() / 3;
   g = Surface_graph();
@@ -128,38 +140,42 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
 
   // Triangles (fan triangulation of larger polygons).
   std::size_t triangle_count = 0;
-  for(const auto& p : polygons) triangle_count += p.size() > 2 ? p.size() - 2 : 0;
+  for(const auto& p : polygons) triangle_count += std::size(p) > 2 ? std::size(p) - 2 : 0;
   g.triangles.reserve(triangle_count);
   std::vector<Index> sorted;  // a polygon's vertices, sorted, to find repeats
-  for(std::size_t f = 0; f < polygons.size(); ++f)
+  std::size_t f = 0;
+  for(const auto& p : polygons)
   {
-    const auto& p = polygons[f];
-    for(Index v : p)
-      if(v >= n)
+    const std::size_t k = std::size(p);
+    for(std::size_t i = 0; i < k; ++i)
+      if(!is_vertex_index(p[i], n))
       {
         std::ostringstream s;
-        s << "face " << f << " refers to vertex " << v << " but the mesh has only " << n << " vertices";
+        s << "face " << f << " refers to vertex " << p[i] << " but the mesh has only " << n << " vertices";
         throw Invalid_input(s.str());
       }
+    auto at = [&p](std::size_t i) { return Index(p[i]); };
     // Triangles, the common case, are checked without copying.
     bool repeated;
-    if(p.size() == 3)
-      repeated = p[0] == p[1] || p[1] == p[2] || p[0] == p[2];
+    if(k == 3)
+      repeated = at(0) == at(1) || at(1) == at(2) || at(0) == at(2);
     else
     {
-      sorted.assign(p.begin(), p.end());
+      sorted.clear();
+      for(std::size_t i = 0; i < k; ++i) sorted.push_back(at(i));
       std::sort(sorted.begin(), sorted.end());
       repeated = std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end();
     }
-    if(p.size() < 3 || repeated)
+    if(k < 3 || repeated)
     {
       std::ostringstream s;
-      s << "face " << f << " has " << p.size() << " vertices, of which fewer than three or not all distinct; "
+      s << "face " << f << " has " << k << " vertices, of which fewer than three or not all distinct; "
         << "remove degenerate faces first (CGAL::Polygon_mesh_processing::remove_degenerate_faces)";
       throw Invalid_input(s.str());
     }
-    if(p.size() > 3) ++topo.polygons_triangulated;
-    for(std::size_t i = 1; i + 1 < p.size(); ++i) g.triangles.push_back({p[0], p[i], p[i + 1]});
+    if(k > 3) ++topo.polygons_triangulated;
+    for(std::size_t i = 1; i + 1 < k; ++i) g.triangles.push_back({at(0), at(i), at(i + 1)});
+    ++f;
   }
 
   // Link order: at vertex v, triangle (v, b, c) contributes the step b -> c.
@@ -322,6 +338,14 @@ inline void surface_graph_from_polygons(const std::vector<double>& points,
   topo.triangle_flipped.assign(g.triangles.size(), 0);
   for(std::size_t t = 0; t < g.triangles.size(); ++t)
     topo.triangle_flipped[t] = volume[topo.component[g.triangles[t][0]]] < 0 ? 1 : 0;
+}
+
+/// The same for a polygon list of Index (and braced lists, in the tests).
+inline void surface_graph_from_polygons(const std::vector<double>& points,
+                                        const std::vector<std::vector<Index> >& polygons, Surface_graph& g,
+                                        Input_topology& topo)
+{
+  surface_graph_from_polygons<std::vector<std::vector<Index> > >(points, polygons, g, topo);
 }
 
 } // namespace internal
