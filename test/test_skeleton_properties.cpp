@@ -956,10 +956,10 @@ BOOST_AUTO_TEST_CASE(branches_bend_through_the_inside_where_no_straight_one_fits
 // A closed mesh of genus 0 from CGAL's data, skeletonized by default: at
 // least `branches` branches and at least `own_node` of its vertices seeing
 // their own node.
-void check_branches(const char* name, std::size_t branches, double own_node)
+void check_branches(const char* name, std::size_t branches, double own_node, long genus = 0)
 {
   Mesh mesh = read_cgal_mesh(name);
-  const Result r = check_closed_shape(name, mesh, 0);
+  const Result r = check_closed_shape(name, mesh, genus);
   BOOST_TEST_CONTEXT(name)
   {
     BOOST_TEST(r.report.branches_added >= branches);
@@ -982,6 +982,15 @@ BOOST_AUTO_TEST_CASE(a_ball_whose_centre_ends_outside_gives_way_to_a_neighbours)
   // the next most central vertex's ball is inside and makes the leaf:
   // three branches instead of two, own node visible 95.02% -> 95.15%.
   check_branches("man.off", 3, 0.9514);
+}
+
+BOOST_AUTO_TEST_CASE(a_converged_graph_that_is_output_is_made_reliable_too)
+{
+  // anchor_dense.off (genus 4): no slicing has its four handles, so the
+  // converged graph is output; made reliable as a slicing is (nodes on
+  // edges, the nearest node seen, branches), it gains four branches: own
+  // node visible 95.47% -> 99.02%.
+  check_branches("anchor_dense.off", 4, 0.99, 4);
 }
 
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)

@@ -60,8 +60,12 @@ shape) moves to a neighbouring cluster whose node it sees, where that keeps
 the clusters connected; unless `connected_clusters` is set, a vertex that
 still sees no node of its patch then goes to the nearest node it sees, apart
 from that node's patch, and a large patch of vertices that see no node gets a
-leaf of its own on the refined skeleton (in the output map only: without a
-refinement, the converged graph's clusters are reassigned so in `node_of()`). From then on
+leaf of its own on the refined skeleton. Where the slicing is not kept but
+the iterations converged, the converged graph is made reliable the same way
+and output as the refined skeleton (with nodes on edges and branches where
+they are needed); with `node_spacing(0)`, or where the iterations were
+stopped, only the map of the converged graph's clusters is reassigned so, in
+`node_of()`. From then on
 the accessors below describe the refined skeleton, and the clusters are its
 pieces after that reassignment.
 

@@ -324,17 +324,40 @@ public:
   /// converged graph is output. Where the iterations stalled in every
   /// attempt, the slicing is kept on the same condition, checked against
   /// the input's genus (it is then the only skeleton with that topology).
-  /// What is output is the slicing made reliable (make_reliable()). Returns
-  /// whether there is a refined skeleton.
+  /// What is output is the slicing made reliable (make_reliable()), or,
+  /// where the slicing is not kept but the iterations converged, the
+  /// converged graph made reliable the same way (nodes on edges for blind
+  /// vertices, branches for parts that no node sees: CGAL's anchor_dense,
+  /// whose slicings miss a handle, was 95.5% own node visible without them).
+  /// Returns whether there is a refined skeleton.
   bool refine()
   {
     has_refined_ = false;
     if(!may_refine()) return false;
     if(!sliced_) slice_surface();
-    if(!slicing_has_input_topology_) return false;
+    if(!slicing_has_input_topology_)
+    {
+      if(!G_.converged()) return false;
+      reliable_ = make_reliable(converged_graph_as_refined());
+    }
     refined_ = reliable_.skeleton;
     has_refined_ = true;
     return true;
+  }
+
+  /// The converged graph in the refinement's terms: its nodes where
+  /// place_nodes_inside() put them, its edges, the clusters.
+  Refined_skeleton converged_graph_as_refined() const
+  {
+    Refined_skeleton r;
+    for(Index a = 0; a < G_.number_of_nodes(); ++a) r.xyz.insert(r.xyz.end(), node_point(a), node_point(a) + 3);
+    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
+        if(*b > a) r.edges.push_back({a, *b});
+    std::sort(r.edges.begin(), r.edges.end());
+    r.edges.erase(std::unique(r.edges.begin(), r.edges.end()), r.edges.end());
+    r.vertex_node = clustering_.labels();
+    return r;
   }
 
   /// The slicing, made once: from the source rings, else from the extreme
