@@ -885,12 +885,15 @@ BOOST_AUTO_TEST_CASE(patches_that_no_node_sees_get_a_branch)
       BOOST_TEST(connected.report.branches_added == 0u);
       BOOST_TEST(r.report.branches_added > 0u);
       // The connected skeleton's nodes stay where they were; the new ones
-      // come after them: a leaf per branch, and a node where a branch meets
-      // an edge. The new leaves' edges stay inside; every node is inside and
-      // the cycle rank is the genus (check_closed_shape).
+      // come after them: a leaf per branch, a node where a branch meets an
+      // edge, and the nodes on edges for vertices that still saw none. The
+      // new leaves' edges stay inside; every node is inside and the cycle
+      // rank is the genus (check_closed_shape).
       const std::size_t before = boost::num_vertices(connected.skeleton);
-      BOOST_TEST_REQUIRE(boost::num_vertices(r.skeleton) >= before + r.report.branches_added);
-      BOOST_TEST(boost::num_vertices(r.skeleton) <= before + 2 * r.report.branches_added);
+      const std::size_t on_edges = r.report.nodes_added_on_edges - connected.report.nodes_added_on_edges;
+      BOOST_TEST(r.report.nodes_added_on_edges >= connected.report.nodes_added_on_edges);
+      BOOST_TEST_REQUIRE(boost::num_vertices(r.skeleton) >= before + r.report.branches_added + on_edges);
+      BOOST_TEST(boost::num_vertices(r.skeleton) <= before + 2 * r.report.branches_added + on_edges);
       for(std::size_t n = 0; n < before; ++n) BOOST_TEST(r.skeleton[n].point == connected.skeleton[n].point);
       Skeleton leaves;
       std::size_t new_leaves = 0;
@@ -991,6 +994,14 @@ BOOST_AUTO_TEST_CASE(a_converged_graph_that_is_output_is_made_reliable_too)
   // edges, the nearest node seen, branches), it gains four branches: own
   // node visible 95.47% -> 99.02%.
   check_branches("anchor_dense.off", 4, 0.99, 4);
+}
+
+BOOST_AUTO_TEST_CASE(blind_vertices_that_see_the_skeleton_pass_get_a_node_there)
+{
+  // elk.off (genus 1): after the branches, 9 vertices see no node; 3 of
+  // them see a point of an edge, not of their own node's: nodes there take
+  // them, and 99.45% -> 99.57% own node visible.
+  check_branches("elk.off", 0, 0.995, 1);
 }
 
 BOOST_AUTO_TEST_CASE(hand_dino_armadillo)

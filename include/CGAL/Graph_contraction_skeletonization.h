@@ -59,8 +59,9 @@ that does not see its piece's node (the segment between them leaves the
 shape) moves to a neighbouring cluster whose node it sees, where that keeps
 the clusters connected; unless `connected_clusters` is set, a vertex that
 still sees no node of its patch then goes to the nearest node it sees, apart
-from that node's patch, and a large patch of vertices that see no node gets a
-leaf of its own on the refined skeleton. Where the slicing is not kept but
+from that node's patch, a large patch of vertices that see no node gets a
+leaf of its own on the refined skeleton, and a vertex that still sees no node
+gets one on an edge that it sees pass. Where the slicing is not kept but
 the iterations converged, the converged graph is made reliable the same way
 and output as the refined skeleton (with nodes on edges and branches where
 they are needed); with `node_spacing(0)`, or where the iterations were
@@ -149,8 +150,10 @@ public:
       \cgalParamDescription{whether every node's vertices must stay one connected patch of the surface;
                             if `false`, a vertex that sees no node of its patch is mapped, last, to the
                             nearest node it sees (of the 16 nearest), apart from that node's patch, and
-                            what it leaves of its old patch may fall apart too; and a large patch of
-                            vertices that see no node gets a branch of the refined skeleton, ending in a leaf}
+                            what it leaves of its old patch may fall apart too; a large patch of
+                            vertices that see no node gets a branch of the refined skeleton, ending in a leaf;
+                            and a vertex that still sees no node gets one on an edge it sees (of the 32
+                            nearest of seven points inside every edge)}
       \cgalParamType{bool}
       \cgalParamDefault{false}
     \cgalParamNEnd

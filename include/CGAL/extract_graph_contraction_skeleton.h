@@ -31,8 +31,10 @@ same input and `random_seed` give the same skeleton. With
 `connected_clusters(true)`, every cluster is connected on the surface; by
 default, a vertex that sees no node of its cluster's patch is mapped to the
 nearest node it sees, apart from that node's patch (the report's
-`vertices_mapped_apart` counts them), and a large patch of vertices that see
-no node gets a branch of its own, ending in a leaf (`branches_added`).
+`vertices_mapped_apart` counts them), a large patch of vertices that see
+no node gets a branch of its own, ending in a leaf (`branches_added`), and a
+vertex that still sees no node gets one on an edge that it sees pass (counted
+as mapped apart).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
         `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it

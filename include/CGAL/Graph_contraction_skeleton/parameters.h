@@ -85,8 +85,9 @@ CGAL::Named_function_parameters<T, internal_np::node_spacing_t> node_spacing(con
 /// Whether every node's vertices must stay one connected patch of the surface (default `false`).
 /// By default, a vertex of a closed component that sees no node of its own patch (the segment to it
 /// leaves the shape) is mapped, last, to the nearest node it sees, apart from that node's patch, and
-/// a large patch of vertices that see no node gets a branch (a leaf) of the refined skeleton; with
-/// `true` neither is done and every vertex keeps the node of its patch.
+/// a large patch of vertices that see no node gets a branch (a leaf) of the refined skeleton; a
+/// vertex that then still sees no node but sees the skeleton pass gets a node on that edge; with
+/// `true` none of this is done and every vertex keeps the node of its patch.
 template <typename T>
 CGAL::Named_function_parameters<T, internal_np::connected_clusters_t> connected_clusters(const T& t)
 {

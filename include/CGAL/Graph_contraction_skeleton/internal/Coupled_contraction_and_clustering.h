@@ -450,7 +450,9 @@ public:
   ///    patch of vertices that still see none gets a branch of its own
   ///    (branches_for_blind_patches.h), and the blind vertices go to the
   ///    nearest node they see again; the last two, up to branch_rounds
-  ///    times, while branches are added.
+  ///    times, while branches are added; last, a vertex that still sees no
+  ///    node gets one on an edge that it sees pass
+  ///    (edge_nodes_for_blind_vertices.h).
   Reliable_slicing make_reliable(const Refined_skeleton& slicing) const
   {
     Reliable_slicing out;
@@ -501,6 +503,10 @@ public:
         out.vertices_mapped_apart += map_blind_vertices_to_nearest_seen_nodes(
           surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
       }
+      const Edge_point_mapping last =
+        map_blind_vertices_to_nearest_seen_edge_points(surface_, depth, settings_.parallel, topo_.component, r, still_blind);
+      out.nodes_added_on_edges += last.nodes;
+      out.vertices_mapped_apart += last.vertices;
     }
     return out;
   }

@@ -323,6 +323,126 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
   return added.size();
 }
 
+/// The last resort of a reliable map where clusters need not stay
+/// connected, after the branches: every vertex `v` with `blind[v]` (it sees
+/// no node of its own) goes to the nearest point that it sees among the
+/// `candidates` points nearest to it of the `slots` inner points of every
+/// edge of its component (`component`, per vertex) that are strictly
+/// inside. Each point so chosen becomes a node that splits its edge (its
+/// cluster: the vertices that chose it, apart from their old patches, as
+/// map_blind_vertices_to_nearest_seen_nodes() leaves its vertices); a
+/// vertex leaves its old cluster only while others remain (vertices in
+/// order). A vertex that sees no node and no point of its node's edges may
+/// still see the skeleton pass elsewhere (a fold whose skeleton runs
+/// beside it: on CGAL's elk, 3 of the 9 vertices that saw no node). The
+/// skeleton's curves and topology stay as they were. Only the visibility
+/// tests run in parallel, so the result does not depend on `parallel`.
+/// Returns the numbers of nodes added and of vertices given one; `blind` is
+/// updated.
+struct Edge_point_mapping
+{
+  std::size_t nodes = 0;
+  std::size_t vertices = 0;
+};
+inline Edge_point_mapping map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Interior_depth& depth,
+                                                                  bool parallel, const std::vector<Index>& component,
+                                                                  Refined_skeleton& r, std::vector<char>& blind,
+                                                                  int slots = 7, std::size_t candidates = 32)
+{
+  Edge_point_mapping out;
+  const std::size_t nn = r.number_of_nodes(), n = g.number_of_vertices(), ne = r.edges.size();
+  if(nn == 0 || ne == 0 || depth.empty() || blind.size() != n) return out;
+  std::vector<Index>& label = r.vertex_node;
+  std::vector<Index> pending;
+  for(Index v = 0; v < n; ++v)
+    if(blind[v]) pending.push_back(v);
+  if(pending.empty()) return out;
+  std::vector<Index> node_component(nn, no_index);
+  std::vector<std::size_t> size(nn, 0);
+  for(Index v = 0; v < n; ++v)
+  {
+    node_component[label[v]] = component[v];
+    ++size[label[v]];
+  }
+  // The slots (slot s: the point at (s % slots + 1) / (slots + 1) of edge
+  // s / slots), their insideness and clear radius, made once.
+  const std::size_t ns = ne * std::size_t(slots);
+  std::vector<double> slot_xyz(3 * ns);
+  std::vector<char> slot_inside(ns, 0);
+  std::vector<double> slot_clear(ns, 0.);
+  parallel_for(ns, parallel, 64, [&](std::size_t s) {
+    const auto& e = r.edges[s / std::size_t(slots)];
+    along_segment(r.point(e[0]), r.point(e[1]), double(s % std::size_t(slots) + 1) / double(slots + 1),
+                  &slot_xyz[3 * s]);
+    if(node_component[e[0]] == no_index || node_component[e[0]] != node_component[e[1]]) return;
+    slot_inside[s] = depth.is_strictly_inside(&slot_xyz[3 * s]);
+    if(slot_inside[s]) slot_clear[s] = depth.clear_radius(&slot_xyz[3 * s]);
+  });
+  // Per pending vertex, the nearest slot it sees: what it sees does not
+  // change as others move.
+  std::vector<std::size_t> target(pending.size(), ns);
+  parallel_for(pending.size(), parallel, 16, [&](std::size_t i) {
+    const Index v = pending[i];
+    const double* p = g.point(v);
+    std::vector<std::pair<double, std::size_t> > near;
+    for(std::size_t s = 0; s < ns; ++s)
+    {
+      if(!slot_inside[s] || node_component[r.edges[s / std::size_t(slots)][0]] != component[v]) continue;
+      const double* x = &slot_xyz[3 * s];
+      near.emplace_back((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]), s);
+    }
+    const std::size_t k = std::min(candidates, near.size());
+    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());
+    for(std::size_t j = 0; j < k; ++j)
+    {
+      const std::size_t s = near[j].second;
+      if(depth.sees(&slot_xyz[3 * s], v, p, slot_clear[s]))
+      {
+        target[i] = s;
+        break;
+      }
+    }
+  });
+  // The chosen slots become nodes, in slot order; their vertices move.
+  std::vector<Index> slot_node(ns, no_index);
+  for(std::size_t i = 0; i < pending.size(); ++i)
+  {
+    const Index v = pending[i];
+    const std::size_t s = target[i];
+    if(s == ns || size[label[v]] <= 1) continue;
+    if(slot_node[s] == no_index)
+    {
+      slot_node[s] = Index(r.number_of_nodes());
+      r.xyz.insert(r.xyz.end(), &slot_xyz[3 * s], &slot_xyz[3 * s] + 3);
+      size.push_back(0);
+      ++out.nodes;
+    }
+    --size[label[v]];
+    ++size[slot_node[s]];
+    label[v] = slot_node[s];
+    blind[v] = 0;
+    ++out.vertices;
+  }
+  if(out.vertices == 0) return out;
+  // Every edge with new nodes is cut at them, in order along it.
+  std::vector<std::array<Index, 2> > edges;
+  for(std::size_t e = 0; e < ne; ++e)
+  {
+    Index previous = r.edges[e][0];
+    for(std::size_t s = e * std::size_t(slots); s < (e + 1) * std::size_t(slots); ++s)
+      if(slot_node[s] != no_index)
+      {
+        edges.push_back({std::min(previous, slot_node[s]), std::max(previous, slot_node[s])});
+        previous = slot_node[s];
+      }
+    const Index last = r.edges[e][1];
+    edges.push_back({std::min(previous, last), std::max(previous, last)});
+  }
+  std::sort(edges.begin(), edges.end());
+  r.edges.swap(edges);
+  return out;
+}
+
 } // namespace internal
 } // namespace Graph_contraction_skeleton
 } // namespace CGAL
