@@ -365,9 +365,11 @@ Run run_gcs(const Soup& soup, const Options& opt)
   {
     const auto s = boost::add_vertex(run.skeleton);
     run.skeleton[s].point = skeleton[n].point;
-    for(std::size_t i : skeleton[n].vertices) run.skeleton[s].vertices.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
+    for(std::size_t i : skeleton[n].vertices)
+      run.skeleton[s].vertices.push_back(Mesh::Vertex_index(Mesh::size_type(i)));
   }
-  for(auto e : CGAL::make_range(edges(skeleton))) boost::add_edge(source(e, skeleton), target(e, skeleton), run.skeleton);
+  for(auto e : CGAL::make_range(edges(skeleton)))
+    boost::add_edge(source(e, skeleton), target(e, skeleton), run.skeleton);
   run.iterations = report.iterations;
   run.converged = report.converged;
   run.topology_verified = report.topology_verified;
@@ -660,7 +662,7 @@ int main(int argc, char** argv)
   const Options opt = parse(argc, argv);
   const Truth truth = opt.ground_truth.empty() ? Truth() : read_truth(opt.ground_truth);
   const Clock::time_point reading = Clock::now();
-  Soup soup = read_soup(opt.input);
+  const Soup soup = read_soup(opt.input);
   const bool mcf = opt.method == Method::MCF;
   Mesh mesh;
   if(mcf) mesh = build_mesh(soup, opt.input);

@@ -23,10 +23,7 @@
 
 #include <array>
 #include <chrono>
-#include <cmath>
-#include <functional>
 #include <memory>
-#include <iostream>
 #include <type_traits>
 #include <utility>
 #include <vector>
@@ -65,8 +62,8 @@ gets one on an edge that it sees pass. Where the slicing is not kept but
 the iterations converged, the converged graph is made reliable the same way
 and output as the refined skeleton (with nodes on edges and branches where
 they are needed); with `node_spacing(0)`, or where the iterations were
-stopped, only the map of the converged graph's clusters is reassigned so, in
-`node_of()`. From then on
+stopped, or stalled with no slicing of the input's topology, only the map of
+the converged graph's clusters is reassigned so, in `node_of()`. From then on
 the accessors below describe the refined skeleton, and the clusters are its
 pieces after that reassignment.
 
@@ -317,7 +314,6 @@ public:
 
 private:
   using Index = Graph_contraction_skeleton::internal::Index;
-  using Core = Graph_contraction_skeleton::internal::Coupled_contraction_and_clustering;
   using Vertex_index_map =
     typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type;
 

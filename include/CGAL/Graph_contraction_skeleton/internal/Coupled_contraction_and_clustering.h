@@ -503,8 +503,8 @@ public:
         out.vertices_mapped_apart += map_blind_vertices_to_nearest_seen_nodes(
           surface_, r.xyz, depth, settings_.parallel, topo_.component, r.vertex_node, still_blind);
       }
-      const Edge_point_mapping last =
-        map_blind_vertices_to_nearest_seen_edge_points(surface_, depth, settings_.parallel, topo_.component, r, still_blind);
+      const Edge_point_mapping last = map_blind_vertices_to_nearest_seen_edge_points(
+        surface_, depth, settings_.parallel, topo_.component, r, still_blind);
       out.nodes_added_on_edges += last.nodes;
       out.vertices_mapped_apart += last.vertices;
     }

@@ -499,7 +499,10 @@ private:
     bool any = false;
     for(Index c = 0; c < pieces_.size(); ++c)
       if(pieces_.degree(c) == 1 && pieces_.degree(*pieces_.adj_begin(c)) >= 3)
-        any = has_end[*pieces_.adj_begin(c)] = 1;
+      {
+        has_end[*pieces_.adj_begin(c)] = 1;
+        any = true;
+      }
     if(!any) return;
     // Per vertex of such a junction, the nearest neighbouring piece along
     // the surface within the junction (the lowest where a vertex touches

@@ -344,10 +344,10 @@ struct Edge_point_mapping
   std::size_t nodes = 0;
   std::size_t vertices = 0;
 };
-inline Edge_point_mapping map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Interior_depth& depth,
-                                                                  bool parallel, const std::vector<Index>& component,
-                                                                  Refined_skeleton& r, std::vector<char>& blind,
-                                                                  int slots = 7, std::size_t candidates = 32)
+inline Edge_point_mapping
+map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Interior_depth& depth, bool parallel,
+                                               const std::vector<Index>& component, Refined_skeleton& r,
+                                               std::vector<char>& blind, int slots = 7, std::size_t candidates = 32)
 {
   Edge_point_mapping out;
   const std::size_t nn = r.number_of_nodes(), n = g.number_of_vertices(), ne = r.edges.size();
@@ -389,7 +389,8 @@ inline Edge_point_mapping map_blind_vertices_to_nearest_seen_edge_points(const S
     {
       if(!slot_inside[s] || node_component[r.edges[s / std::size_t(slots)][0]] != component[v]) continue;
       const double* x = &slot_xyz[3 * s];
-      near.emplace_back((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]), s);
+      const double d2 = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
+      near.emplace_back(d2, s);
     }
     const std::size_t k = std::min(candidates, near.size());
     std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());

@@ -85,8 +85,9 @@ Progress_callback callback_from_parameters(const NamedParameters& np)
 /// The surface graph of `xyz` (3 coordinates per input vertex) and
 /// `polygons` (validated: Invalid_input), renumbered breadth-first for
 /// locality (vertex_order.h), and the core on it. `internal_index[i]` is
-/// input vertex i's index in the surface graph. The time since `start` (when
-/// the entry point began to read its input) is counted as initialisation. `verbose`: each iteration is reported on std::cerr;
+/// input vertex i's index in the surface graph. The time since `start`
+/// (when the entry point began to read its input) is counted as
+/// initialisation. `verbose`: each iteration is reported on std::cerr;
 /// `callback` (if any) is called after each and may stop the run.
 class Skeletonization_setup
 {
