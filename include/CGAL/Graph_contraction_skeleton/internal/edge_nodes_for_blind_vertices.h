@@ -30,6 +30,40 @@ namespace CGAL {
 namespace Graph_contraction_skeleton {
 namespace internal {
 
+/// Slot s of the edges of `r`, `slots` per edge: the point at
+/// (s % slots + 1) / (slots + 1) of edge s / slots, into `p`.
+inline void edge_slot_point(const Refined_skeleton& r, int slots, std::size_t s, double* p)
+{
+  const auto& e = r.edges[s / std::size_t(slots)];
+  along_segment(r.point(e[0]), r.point(e[1]), double(s % std::size_t(slots) + 1) / double(slots + 1), p);
+}
+
+/// Cuts the edges of `r` at their new nodes, `added`: (slot, node) pairs
+/// sorted by slot (`slots` per edge, as edge_slot_point()). Each edge becomes
+/// the chain of its nodes in slot order; the edges stay sorted.
+inline void cut_edges_at_slots(Refined_skeleton& r, int slots,
+                               const std::vector<std::pair<std::size_t, Index> >& added)
+{
+  const std::size_t ne = r.edges.size();
+  std::vector<std::array<Index, 2> > edges;
+  edges.reserve(ne + added.size());
+  std::size_t k = 0;
+  for(std::size_t e = 0; e < ne; ++e)
+  {
+    Index previous = r.edges[e][0];
+    for(; k < added.size() && added[k].first / std::size_t(slots) == e; ++k)
+    {
+      const Index node = added[k].second;
+      edges.push_back({std::min(previous, node), std::max(previous, node)});
+      previous = node;
+    }
+    const Index last = r.edges[e][1];
+    edges.push_back({std::min(previous, last), std::max(previous, last)});
+  }
+  std::sort(edges.begin(), edges.end());
+  r.edges.swap(edges);
+}
+
 /// Adds nodes on the edges of `r` for the vertices `v` with `blind[v]`:
 /// those that do not see their node (Interior_depth::sees()), as
 /// map_vertices_to_visible_nodes() leaves them; the vertices given a new
@@ -75,12 +109,7 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
   auto squared_distance = [](const double* p, const double* q) {
     return (p[0] - q[0]) * (p[0] - q[0]) + (p[1] - q[1]) * (p[1] - q[1]) + (p[2] - q[2]) * (p[2] - q[2]);
   };
-  auto slot_point = [&](std::size_t s, double* p) {
-    const auto& e = r.edges[s / std::size_t(slots)];
-    const double t = double(s % std::size_t(slots) + 1) / double(slots + 1);
-    const double *a = r.point(e[0]), *b = r.point(e[1]);
-    along_segment(a, b, t, p);
-  };
+  auto slot_point = [&](std::size_t s, double* p) { edge_slot_point(r, slots, s, p); };
   // Only the slots of edges of nodes with blind vertices are tested.
   std::vector<char> node_has_blind(nn, 0);
   for(std::size_t v = 0; v < n; ++v)
@@ -301,25 +330,8 @@ inline std::size_t add_edge_nodes_for_blind_vertices(const Surface_graph& g, std
   }
   if(added.empty()) return 0;
 
-  // The split edges: each becomes the chain of its nodes, in slot order.
   std::sort(added.begin(), added.end());
-  std::vector<std::array<Index, 2> > edges;
-  edges.reserve(ne + added.size());
-  std::size_t k = 0;
-  for(std::size_t e = 0; e < ne; ++e)
-  {
-    Index previous = r.edges[e][0];
-    for(; k < added.size() && added[k].first / std::size_t(slots) == e; ++k)
-    {
-      const Index node = added[k].second;
-      edges.push_back({std::min(previous, node), std::max(previous, node)});
-      previous = node;
-    }
-    const Index last = r.edges[e][1];
-    edges.push_back({std::min(previous, last), std::max(previous, last)});
-  }
-  std::sort(edges.begin(), edges.end());
-  r.edges.swap(edges);
+  cut_edges_at_slots(r, slots, added);
   return added.size();
 }
 
@@ -372,8 +384,7 @@ map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Int
   std::vector<double> slot_clear(ns, 0.);
   parallel_for(ns, parallel, 64, [&](std::size_t s) {
     const auto& e = r.edges[s / std::size_t(slots)];
-    along_segment(r.point(e[0]), r.point(e[1]), double(s % std::size_t(slots) + 1) / double(slots + 1),
-                  &slot_xyz[3 * s]);
+    edge_slot_point(r, slots, s, &slot_xyz[3 * s]);
     if(node_component[e[0]] == no_index || node_component[e[0]] != node_component[e[1]]) return;
     slot_inside[s] = depth.is_strictly_inside(&slot_xyz[3 * s]);
     if(slot_inside[s]) slot_clear[s] = depth.clear_radius(&slot_xyz[3 * s]);
@@ -425,22 +436,10 @@ map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Int
     ++out.vertices;
   }
   if(out.vertices == 0) return out;
-  // Every edge with new nodes is cut at them, in order along it.
-  std::vector<std::array<Index, 2> > edges;
-  for(std::size_t e = 0; e < ne; ++e)
-  {
-    Index previous = r.edges[e][0];
-    for(std::size_t s = e * std::size_t(slots); s < (e + 1) * std::size_t(slots); ++s)
-      if(slot_node[s] != no_index)
-      {
-        edges.push_back({std::min(previous, slot_node[s]), std::max(previous, slot_node[s])});
-        previous = slot_node[s];
-      }
-    const Index last = r.edges[e][1];
-    edges.push_back({std::min(previous, last), std::max(previous, last)});
-  }
-  std::sort(edges.begin(), edges.end());
-  r.edges.swap(edges);
+  std::vector<std::pair<std::size_t, Index> > added;  // (slot, node), by slot
+  for(std::size_t s = 0; s < ns; ++s)
+    if(slot_node[s] != no_index) added.emplace_back(s, slot_node[s]);
+  cut_edges_at_slots(r, slots, added);
   return out;
 }
 
