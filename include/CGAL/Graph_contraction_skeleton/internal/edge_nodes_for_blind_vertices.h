@@ -19,6 +19,7 @@
 #include <CGAL/Graph_contraction_skeleton/internal/Surface_graph.h>
 #include <CGAL/Graph_contraction_skeleton/internal/parallel_for.h>
 #include <CGAL/Graph_contraction_skeleton/internal/point_geometry.h>
+#include <CGAL/Graph_contraction_skeleton/internal/visible_mapping.h>
 
 #include <algorithm>
 #include <array>
@@ -394,26 +395,9 @@ map_blind_vertices_to_nearest_seen_edge_points(const Surface_graph& g, const Int
   std::vector<std::size_t> target(pending.size(), ns);
   parallel_for(pending.size(), parallel, 16, [&](std::size_t i) {
     const Index v = pending[i];
-    const double* p = g.point(v);
-    std::vector<std::pair<double, std::size_t> > near;
-    for(std::size_t s = 0; s < ns; ++s)
-    {
-      if(!slot_inside[s] || node_component[r.edges[s / std::size_t(slots)][0]] != component[v]) continue;
-      const double* x = &slot_xyz[3 * s];
-      const double d2 = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
-      near.emplace_back(d2, s);
-    }
-    const std::size_t k = std::min(candidates, near.size());
-    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());
-    for(std::size_t j = 0; j < k; ++j)
-    {
-      const std::size_t s = near[j].second;
-      if(depth.sees(&slot_xyz[3 * s], v, p, slot_clear[s]))
-      {
-        target[i] = s;
-        break;
-      }
-    }
+    target[i] = nearest_seen_point(depth, v, g.point(v), slot_xyz, slot_clear, ns, candidates, [&](std::size_t s) {
+      return slot_inside[s] && node_component[r.edges[s / std::size_t(slots)][0]] == component[v];
+    });
   });
   // The chosen slots become nodes, in slot order; their vertices move.
   std::vector<Index> slot_node(ns, no_index);

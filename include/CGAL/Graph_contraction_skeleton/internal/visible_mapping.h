@@ -285,6 +285,30 @@ inline std::size_t map_vertices_to_visible_nodes(const Surface_graph& g, const s
   return moved;
 }
 
+/// Of the `count` points `points` (3 coordinates each) that `eligible(i)`
+/// admits, the nearest to surface vertex `v` (at `p`) that it sees
+/// (Interior_depth::sees(), with `clear[i]` the clear radius of point i),
+/// among the `candidates` nearest; `count` if none.
+template <class Eligible>
+std::size_t nearest_seen_point(const Interior_depth& depth, Index v, const double* p,
+                               const std::vector<double>& points, const std::vector<double>& clear, std::size_t count,
+                               std::size_t candidates, const Eligible& eligible)
+{
+  std::vector<std::pair<double, std::size_t> > near;
+  for(std::size_t i = 0; i < count; ++i)
+  {
+    if(!eligible(i)) continue;
+    const double* x = &points[3 * i];
+    const double d2 = (x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]);
+    near.emplace_back(d2, i);
+  }
+  const std::size_t k = std::min(candidates, near.size());
+  std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());
+  for(std::size_t j = 0; j < k; ++j)
+    if(depth.sees(&points[3 * near[j].second], v, p, clear[near[j].second])) return near[j].second;
+  return count;
+}
+
 /// The last resort of a reliable map, where clusters need not stay
 /// connected: every vertex `v` with `blind[v]` (of a closed component; it
 /// does not see its node `label[v]`) goes to the nearest node it sees among
@@ -321,25 +345,11 @@ inline std::size_t map_blind_vertices_to_nearest_seen_nodes(const Surface_graph&
   std::vector<Index> target(pending.size(), no_index);
   parallel_for(pending.size(), parallel, 16, [&](std::size_t i) {
     const Index v = pending[i];
-    const double* p = g.point(v);
-    std::vector<std::pair<double, Index> > near;
-    for(Index a = 0; a < nn; ++a)
-    {
-      if(a == label[v] || !nodes.inside[a] || node_component[a] != component[v]) continue;
-      const double* x = &points[3 * std::size_t(a)];
-      near.emplace_back((x[0] - p[0]) * (x[0] - p[0]) + (x[1] - p[1]) * (x[1] - p[1]) + (x[2] - p[2]) * (x[2] - p[2]), a);
-    }
-    const std::size_t k = std::min(candidates, near.size());
-    std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(k), near.end());
-    for(std::size_t j = 0; j < k; ++j)
-    {
-      const Index a = near[j].second;
-      if(depth.sees(&points[3 * std::size_t(a)], v, p, nodes.clear[a]))
-      {
-        target[i] = a;
-        break;
-      }
-    }
+    auto eligible = [&](std::size_t b) {
+      return Index(b) != label[v] && nodes.inside[b] && node_component[b] == component[v];
+    };
+    const std::size_t a = nearest_seen_point(depth, v, g.point(v), points, nodes.clear, nn, candidates, eligible);
+    if(a != nn) target[i] = Index(a);
   });
   std::size_t moved = 0;
   for(std::size_t i = 0; i < pending.size(); ++i)
