@@ -987,6 +987,33 @@ BOOST_AUTO_TEST_CASE(a_ball_whose_centre_ends_outside_gives_way_to_a_neighbours)
   check_branches("man.off", 3, 0.9514);
 }
 
+BOOST_AUTO_TEST_CASE(a_leaf_that_sees_no_near_point_joins_the_nearest_it_sees)
+{
+  // man.off: the leaf in a lip sees none of the skeleton's points near it
+  // (beyond the mouth), and no bend reaches one; its edge goes to the
+  // nearest point it sees, farther in the head. With the area floor at
+  // 1/5000 (the face is finely meshed: its patches are many vertices but
+  // little area), 12 branches, own node visible 96.15% -> 98.33% (97.62%
+  // without the far joints, 97.18% with the floor at 1/2000). The new
+  // leaves' edges stay inside.
+  Mesh mesh = read_cgal_mesh("man.off"), copy = mesh;
+  const Result connected = check_closed_shape("man.off", mesh, 0, true), r = check_closed_shape("man.off", copy, 0);
+  BOOST_TEST(r.report.branches_added >= 12u);
+  Skeleton leaves;
+  for(std::size_t n = boost::num_vertices(connected.skeleton); n < boost::num_vertices(r.skeleton); ++n)
+  {
+    if(boost::out_degree(n, r.skeleton) != 1) continue;
+    const auto other = *boost::adjacent_vertices(n, r.skeleton).first;
+    const auto a = boost::add_vertex(leaves), b = boost::add_vertex(leaves);
+    leaves[a].point = r.skeleton[n].point;
+    leaves[b].point = r.skeleton[other].point;
+    boost::add_edge(a, b, leaves);
+  }
+  BOOST_TEST(boost::num_vertices(leaves) >= 2 * 10u);
+  BOOST_TEST(gcs_test::edges_leaving(mesh, leaves) == 0u);
+  BOOST_TEST(gcs::evaluate_skeleton(copy, r.skeleton).reliability_own_node >= 0.983);
+}
+
 BOOST_AUTO_TEST_CASE(a_converged_graph_that_is_output_is_made_reliable_too)
 {
   // anchor_dense.off (genus 4): no slicing has its four handles, so the

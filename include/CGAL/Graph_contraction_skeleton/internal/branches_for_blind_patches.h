@@ -64,9 +64,11 @@ namespace internal {
 /// of sight nearest to the node (among nine) that it sees. Every inner node
 /// takes the path vertex it came from (the end vertex, for the point on its
 /// line of sight); the branch is not made if that would empty a cluster.
-/// The patch's vertices that see the new leaf take it as their node. No
-/// cluster is emptied. `triangle_flipped`: per
-/// triangle, as in Input_topology. Patches are taken in the order of their
+/// Where the bent branch fails too (a lip, whose nearest skeleton points lie
+/// beyond the mouth), the leaf's edge goes to the nearest point it sees
+/// among all the points of the skeleton, however far. The patch's vertices
+/// that see the new leaf take it as their node. No cluster is emptied.
+/// `triangle_flipped`: per triangle, as in Input_topology. Patches are taken in the order of their
 /// first vertex; only the visibility tests run in parallel, so the result
 /// does not depend on `parallel`. Returns the number of branches added;
 /// `blind` is updated.
@@ -74,7 +76,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
                                                   std::vector<char>& blind, std::size_t min_vertices = 10,
-                                                  double min_area_fraction = 5e-4, std::size_t max_inner_nodes = 8,
+                                                  double min_area_fraction = 2e-4, std::size_t max_inner_nodes = 8,
                                                   std::size_t centre_tries = 8, double min_disc_fraction = 0.5)
 {
   const std::size_t n = g.number_of_vertices();
@@ -113,10 +115,10 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
   }
 
   // The point of the skeleton of component `part` nearest to `from` that
-  // `from` sees through the inside, among the 32 nearest of the nodes and
-  // the 15 points inside every edge, as a node (a point inside an edge
+  // `from` sees through the inside, among the `most` nearest of the nodes
+  // and the 15 points inside every edge, as a node (a point inside an edge
   // splits it); no_index if there is none.
-  auto find_joint = [&](const double* from, Index part) {
+  auto find_joint = [&](const double* from, Index part, std::size_t most) {
     constexpr int steps = 16;
     std::vector<std::pair<double, std::pair<std::size_t, int> > > near;  // (distance, (edge, step))
     for(std::size_t e = 0; e < r.edges.size(); ++e)
@@ -133,7 +135,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     for(Index a = 0; a < r.number_of_nodes(); ++a)  // isolated nodes
       if(node_inside[a] && node_component[a] == part && degree[a] == 0)
         near.push_back({length_between(from, r.point(a)), {std::size_t(-1), int(a)}});
-    const std::size_t tries = std::min<std::size_t>(32, near.size());
+    const std::size_t tries = std::min(most, near.size());
     std::partial_sort(near.begin(), near.begin() + std::ptrdiff_t(tries), near.end());
     Index joint = no_index;
     for(std::size_t j = 0; j < tries && joint == no_index; ++j)
@@ -292,7 +294,8 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
     // centre that it sees through the inside (nodes, and 15 points inside
     // every edge).
     const Index part = component[centre_vertex];
-    Index joint = find_joint(m, part);
+    constexpr std::size_t near_tries = 32, all = std::numeric_limits<std::size_t>::max();
+    Index joint = find_joint(m, part, near_tries);
     // Where no straight segment from the centre reaches the skeleton (an
     // ear: a thin, curved plate), the branch follows the surface's
     // shortest path from the centre vertex to the nearest vertex that sees
@@ -332,7 +335,7 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
         inner.push_back({medial[next], path[next]});
         at = next;
         from = inner.back().first.data();
-        joint = find_joint(from, part);
+        joint = find_joint(from, part, near_tries);
       }
       const Index u = path.back();
       if(joint == no_index && !inner.empty() && inner.back().second == u)  // the end vertex goes to the last point
@@ -363,6 +366,15 @@ inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const 
       for(const auto& q : inner) ++leaving[label[q.second]];
       for(const auto& q : inner)
         if(size[label[q.second]] <= leaving[label[q.second]]) joint = no_index;
+    }
+    // Neither a near point nor a bend: the nearest point that the leaf
+    // sees, however far (CGAL's man.off: the leaf in a lip sees none of the
+    // hundreds of points nearest to it, beyond the mouth, but one farther
+    // in the head).
+    if(joint == no_index)
+    {
+      inner.clear();
+      joint = find_joint(m, part, all);
     }
     if(joint == no_index) continue;
     // The inner nodes, from the joint towards the leaf.
