@@ -1014,6 +1014,16 @@ BOOST_AUTO_TEST_CASE(a_leaf_that_sees_no_near_point_joins_the_nearest_it_sees)
   BOOST_TEST(gcs::evaluate_skeleton(copy, r.skeleton).reliability_own_node >= 0.983);
 }
 
+BOOST_AUTO_TEST_CASE(patches_of_five_vertices_get_branches)
+{
+  // A blind patch needs five vertices (and its area floor), not ten: on a
+  // coarse CAD mesh and a cartoon, patches of five to nine vertices see no
+  // node. anchor_dense (genus 4): 4 -> 6 branches, own node visible 99.26%
+  // -> 99.55%; homer: 2 -> 4 branches, 99.77% -> 100%.
+  check_branches("anchor_dense.off", 6, 0.995, 4);
+  check_branches("homer.off", 4, 0.9995);
+}
+
 BOOST_AUTO_TEST_CASE(a_converged_graph_that_is_output_is_made_reliable_too)
 {
   // anchor_dense.off (genus 4): no slicing has its four handles, so the

@@ -75,7 +75,7 @@ namespace internal {
 inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const std::vector<char>& triangle_flipped,
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,
-                                                  std::vector<char>& blind, std::size_t min_vertices = 10,
+                                                  std::vector<char>& blind, std::size_t min_vertices = 5,
                                                   double min_area_fraction = 2e-4, std::size_t max_inner_nodes = 8,
                                                   std::size_t centre_tries = 8, double min_disc_fraction = 0.5)
 {
