@@ -829,15 +829,16 @@ BOOST_AUTO_TEST_CASE(eights_vertices_see_their_nodes)
 // node of their patch go, last, to the nearest node they see: on these
 // meshes, where no branch is added (below), only the map changes, not the
 // skeleton. Measured (own node visible, clusters kept connected -> by
-// default): triceratops 97.6% -> 99.61%, eight 98.10% -> 100%; every
+// default): refined_elephant 97.91% -> 100%, eight 98.10% -> 100%; every
 // vertex that one of its 16 nearest nodes sees (the evaluation's "any
 // node") then sees its own. The bounds are a little under the measured
 // values. (homer.off, here before, gets branches since a patch needs
-// only 1/2000 of its component's area.)
+// only 1/2000 of its component's area; triceratops.off, here next, since
+// it needs five vertices.)
 BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
 {
   struct Case { const char* name; long genus; double bound; };
-  for(const Case& m : {Case{"triceratops.off", 0, 0.995}, Case{"eight.off", 2, 0.999}})
+  for(const Case& m : {Case{"refined_elephant.off", 3, 0.999}, Case{"eight.off", 2, 0.999}})
   {
     Mesh mesh = read_cgal_mesh(m.name), copy = mesh;
     const Result connected = check_closed_shape(m.name, mesh, m.genus, true),
