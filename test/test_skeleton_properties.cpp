@@ -430,6 +430,26 @@ BOOST_AUTO_TEST_CASE(a_loops_corners_stay_under_noise_and_remeshing)
 // the junction on the lines) in the quality benchmark's copy.
 BOOST_AUTO_TEST_CASE(a_junction_goes_where_its_arms_lines_meet) { check_remeshed_copy("genus2", 0.5); }
 
+// On genus2 remeshed at twice its edge length, the middle rung's last two
+// nodes before the rail lie a little off its axis on either side (0.5
+// apart); the line through them, 1.3 further on, met the rail's 0.23 from
+// the rung's axis (0.8 of the radius), and the rung's node beside the
+// junction moved there: 3.72% of the diagonal from the clean skeleton. A
+// corner's lines must run deep from their nodes to it
+// (place_corners_where_arms_meet()): 2.59%, still over the 2% (the
+// coarse copy's corners cut by about 0.12), so the bound here is 3%.
+BOOST_AUTO_TEST_CASE(a_corner_line_that_leaves_the_axis_is_not_followed)
+{
+  gcs_test::Shape clean = catalogue_shape("genus2");
+  const Result c = check_closed_shape(clean.name, clean.mesh, clean.genus);
+  gcs_test::Shape s = catalogue_shape("genus2");
+  remesh(s, 2.);
+  const Result r = check_closed_shape(s.name, s.mesh, s.genus);
+  const double diagonal = bounding_box_diagonal(clean.mesh);
+  const double h = gcs::skeleton_hausdorff_distance(c.skeleton, r.skeleton);
+  BOOST_TEST(h <= 0.03 * diagonal, "Hausdorff distance " << 100 * h / diagonal << "% of the diagonal");
+}
+
 // On tube_junction_3 remeshed at three times its edge length, the distance's
 // source ring lies at the base of the arm of radius 0.5, and that arm's end
 // piece (a band and a half) joined it: the level a cap below the tip was

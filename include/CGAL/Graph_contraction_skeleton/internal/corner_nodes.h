@@ -42,12 +42,15 @@ namespace internal {
 /// is nearest_point_to_lines(); it is a candidate if it is farther than 0.1
 /// `d0` and at most `reach` times `d0` away, inside (`inside(p)`), at least
 /// 0.95 times as deep (`depth(p)`), within a quarter of its depth of both
-/// lines and in sight of both neighbours (`sees(p, q)`: the segment stays
-/// inside). A junction (three to six edges) is a candidate on the same
-/// tests, with one line per arm, if every arm has a line fitted to nodes
-/// spanning at least `junction_span` times `d0` and two of the lines cross
-/// at more than `min_turn` (the arms of a junction often hold a few nodes
-/// side by side at the next junction, whose line points anywhere). One node
+/// lines, in sight of both neighbours (`sees(p, q)`: the segment stays
+/// inside), and if each line runs deep from the nearest of its nodes to the
+/// point (at four points between them, inside and at least `deep` times the
+/// lesser of `d0` and that node's depth). A junction (three to six edges)
+/// is a candidate on the same tests, with one line per arm, if every arm
+/// has a line fitted to nodes spanning at least `junction_span` times `d0`
+/// and two of the lines cross at more than `min_turn` (the arms of a
+/// junction often hold a few nodes side by side at the next junction, whose
+/// line points anywhere). One node
 /// per corner moves: the candidates whose lines hold the most nodes first,
 /// then the nearest to their point; a node next to one that moved stays. A
 /// moved node's vertices lose what r.sight_node recorded of their sight of
@@ -55,7 +58,8 @@ namespace internal {
 template <class Inside, class Depth, class Sees>
 std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& inside, const Depth& depth,
                                           const Sees& sees, double min_turn = 0.35, double reach = 2,
-                                          double near = 0.5, double far = 6, double junction_span = 3)
+                                          double near = 0.5, double far = 6, double junction_span = 3,
+                                          double deep = 0.7)
 {
   const std::size_t nodes = r.number_of_nodes();
   // Adjacency, compressed.
@@ -94,8 +98,10 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
     }
     return best;
   };
-  // The line of the arm from c through its neighbour `first`.
-  auto arm_line = [&](Index c, Index first, const double* x0, double d0, double span, Axis_line& l) {
+  // The line of the arm from c through its neighbour `first`; `fitted`
+  // receives the nodes it is fitted to.
+  auto arm_line = [&](Index c, Index first, const double* x0, double d0, double span, Axis_line& l,
+                      std::vector<const double*>& fitted) {
     std::vector<const double*> pts;
     Index prev = c, cur = first;
     const double* back = nullptr;  // the last node walked at least near * d0 before cur
@@ -117,8 +123,32 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
       cur = next;
     }
     for(; pts.size() >= 2; pts.pop_back())
-      if(length_between(pts.front(), pts.back()) >= span * d0 && fit_axis_line(pts, 0.15 * d0, l)) return true;
+      if(length_between(pts.front(), pts.back()) >= span * d0 && fit_axis_line(pts, 0.15 * d0, l))
+      {
+        fitted = pts;
+        return true;
+      }
     return false;
+  };
+  // Whether the line runs deep from the nearest of its nodes to the point
+  // y: at four points evenly between them, inside and at least `deep`
+  // times as deep as the lesser of d0 and that node's depth. A line fitted
+  // to two nodes a little off the axis on either side leans, and far beyond
+  // them it leaves the axis (a ladder's rung on a coarse mesh, two nodes
+  // 0.5 apart: its line met the rail's 0.23 from the rung's axis, 0.8 of
+  // the radius), where a line along the axis stays deep up to the corner.
+  auto deep_to = [&](const double* y, const std::vector<const double*>& pts, double d0) {
+    const double* nearest = pts.front();
+    for(const double* p : pts)
+      if(length_between(y, p) < length_between(y, nearest)) nearest = p;
+    const double floor = deep * std::min(d0, depth(nearest));
+    for(int k = 1; k <= 4; ++k)
+    {
+      double x[3];
+      along_segment(nearest, y, 0.2 * k, x);
+      if(!inside(x) || depth(x) < floor) return false;
+    }
+    return true;
   };
   auto crosses = [&](const Axis_line& l, const Axis_line& m) {
     return std::abs(l.u[0] * m.u[0] + l.u[1] * m.u[1] + l.u[2] * m.u[2]) < parallel;
@@ -128,6 +158,7 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
   std::vector<double> target(r.xyz.size());
   std::vector<double> shift(nodes, -1), support(nodes, 0);
   std::vector<Axis_line> lines;
+  std::vector<std::vector<const double*> > fitted;
   for(Index c = 0; c < nodes; ++c)
   {
     const std::size_t arms = degree(c);
@@ -137,8 +168,10 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
     const double d0 = depth(x0);
     const double span = arms == 2 ? 0. : junction_span;
     lines.resize(arms);
+    fitted.resize(arms);
     bool all = true, crossing = false;
-    for(std::size_t i = 0; i < arms && all; ++i) all = arm_line(c, adjacent[begin[c] + i], x0, d0, span, lines[i]);
+    for(std::size_t i = 0; i < arms && all; ++i)
+      all = arm_line(c, adjacent[begin[c] + i], x0, d0, span, lines[i], fitted[i]);
     if(!all) continue;
     for(std::size_t i = 0; i < arms; ++i)
       for(std::size_t j = i + 1; j < arms; ++j) crossing = crossing || crosses(lines[i], lines[j]);
@@ -150,7 +183,8 @@ std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& ins
     const double dy = depth(y);
     bool fits = dy >= 0.95 * d0;
     for(std::size_t i = 0; i < arms && fits; ++i)
-      fits = distance_to_line(y, lines[i].m, lines[i].u) <= 0.25 * dy && sees(y, r.point(adjacent[begin[c] + i]));
+      fits = distance_to_line(y, lines[i].m, lines[i].u) <= 0.25 * dy && sees(y, r.point(adjacent[begin[c] + i])) &&
+             deep_to(y, fitted[i], d0);
     if(!fits) continue;
     shift[c] = moved_by;
     support[c] = 0;
