@@ -852,9 +852,9 @@ BOOST_AUTO_TEST_CASE(eights_vertices_see_their_nodes)
 // default): refined_elephant 97.91% -> 100%, eight 98.10% -> 100%; every
 // vertex that one of its 16 nearest nodes sees (the evaluation's "any
 // node") then sees its own. The bounds are a little under the measured
-// values. (homer.off, here before, gets branches since a patch needs
-// only 1/2000 of its component's area; triceratops.off, here next, since
-// it needs five vertices.)
+// values. (homer.off and then triceratops.off were here before; homer gets
+// branches since a patch needs only 1/2000 of its component's area,
+// triceratops since a patch needs only five vertices.)
 BOOST_AUTO_TEST_CASE(blind_vertices_go_to_the_nearest_node_they_see)
 {
   struct Case { const char* name; long genus; double bound; };

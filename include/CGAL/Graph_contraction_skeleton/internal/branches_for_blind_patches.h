@@ -68,10 +68,10 @@ namespace internal {
 /// beyond the mouth), the leaf's edge goes to the nearest point it sees
 /// among all the points of the skeleton, however far. The patch's vertices
 /// that see the new leaf take it as their node. No cluster is emptied.
-/// `triangle_flipped`: per triangle, as in Input_topology. Patches are taken in the order of their
-/// first vertex; only the visibility tests run in parallel, so the result
-/// does not depend on `parallel`. Returns the number of branches added;
-/// `blind` is updated.
+/// `triangle_flipped`: per triangle, as in Input_topology. Patches are
+/// taken in the order of their first vertex; only the visibility tests run
+/// in parallel, so the result does not depend on `parallel`. Returns the
+/// number of branches added; `blind` is updated.
 inline std::size_t add_branches_for_blind_patches(const Surface_graph& g, const std::vector<char>& triangle_flipped,
                                                   const Interior_depth& depth, bool parallel,
                                                   const std::vector<Index>& component, Refined_skeleton& r,

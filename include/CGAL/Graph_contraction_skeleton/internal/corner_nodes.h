@@ -50,11 +50,10 @@ namespace internal {
 /// has a line fitted to nodes spanning at least `junction_span` times `d0`
 /// and two of the lines cross at more than `min_turn` (the arms of a
 /// junction often hold a few nodes side by side at the next junction, whose
-/// line points anywhere). One node
-/// per corner moves: the candidates whose lines hold the most nodes first,
-/// then the nearest to their point; a node next to one that moved stays. A
-/// moved node's vertices lose what r.sight_node recorded of their sight of
-/// it. Returns the number moved.
+/// line points anywhere). One node per corner moves: the candidates whose
+/// lines hold the most nodes first, then the nearest to their point; a node
+/// next to one that moved stays. A moved node's vertices lose what
+/// r.sight_node recorded of their sight of it. Returns the number moved.
 template <class Inside, class Depth, class Sees>
 std::size_t place_corners_where_arms_meet(Refined_skeleton& r, const Inside& inside, const Depth& depth,
                                           const Sees& sees, double min_turn = 0.35, double reach = 2,
