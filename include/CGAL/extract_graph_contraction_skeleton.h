@@ -33,8 +33,8 @@ default, a vertex that sees no node of its cluster's patch is mapped to the
 nearest node it sees, apart from that node's patch (the report's
 `vertices_mapped_apart` counts them), a large patch of vertices that see
 no node gets a branch of its own, ending in a leaf (`branches_added`), and a
-vertex that still sees no node gets one on an edge that it sees pass (counted
-as mapped apart).
+vertex that still sees no node gets one on an edge that it sees pass (the
+node counted in `nodes_added_on_edges`, the vertex as mapped apart).
 
 \tparam ConcurrencyTag `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
         `CGAL::Parallel_if_available_tag` (the default); the result does not depend on it

@@ -351,13 +351,20 @@ public:
   {
     Refined_skeleton r;
     for(Index a = 0; a < G_.number_of_nodes(); ++a) r.xyz.insert(r.xyz.end(), node_point(a), node_point(a) + 3);
-    for(Index a = 0; a < G_.number_of_nodes(); ++a)
-      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
-        if(*b > a) r.edges.push_back({a, *b});
-    std::sort(r.edges.begin(), r.edges.end());
-    r.edges.erase(std::unique(r.edges.begin(), r.edges.end()), r.edges.end());
+    r.edges = graph_edges();
     r.vertex_node = clustering_.labels();
     return r;
+  }
+
+  /// G's edges (a, b), a < b, sorted: its neighbour lists are sorted and
+  /// hold each neighbour once.
+  std::vector<std::array<Index, 2> > graph_edges() const
+  {
+    std::vector<std::array<Index, 2> > out;
+    for(Index a = 0; a < G_.number_of_nodes(); ++a)
+      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
+        if(*b > a) out.push_back({a, *b});
+    return out;
   }
 
   /// The slicing, made once: from the source rings, else from the extreme
@@ -637,12 +644,7 @@ public:
   /// Edges (a, b), a < b, sorted.
   std::vector<std::array<Index, 2> > output_edges() const
   {
-    if(has_refined_) return refined_.edges;
-    std::vector<std::array<Index, 2> > out;
-    for(Index a = 0; a < G_.number_of_nodes(); ++a)
-      for(const Index* b = G_.graph.neighbours_begin(a); b != G_.graph.neighbours_end(a); ++b)
-        if(*b > a) out.push_back({a, *b});
-    return out;
+    return has_refined_ ? refined_.edges : graph_edges();
   }
 
   /// Node positions: the cluster centroids, except where run() moved one
